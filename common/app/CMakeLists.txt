@@ -1,0 +1,1 @@
+umbra_add_stage(app SOURCES options.cpp run_main.cpp progress.cpp DEPS umbra_io umbra_config)

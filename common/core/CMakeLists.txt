@@ -1,0 +1,1 @@
+umbra_add_stage(core SOURCES pose2.cpp)

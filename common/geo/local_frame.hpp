@@ -1,0 +1,32 @@
+#pragma once
+// WGS84 <-> local east/north/up about a geodetic origin (GeographicLib::LocalCartesian).
+#include <Eigen/Core>
+#include <memory>
+
+#include "core/geodetic.hpp"
+
+namespace umbra::geo {
+
+using umbra::GeodeticPoint;
+
+class LocalFrame {
+ public:
+  explicit LocalFrame(const GeodeticPoint& origin);
+  ~LocalFrame();
+  LocalFrame(const LocalFrame& other);
+  LocalFrame& operator=(const LocalFrame& other);
+
+  const GeodeticPoint& origin() const { return origin_; }
+  /// East, north, up in metres.
+  Eigen::Vector3d to_enu(const GeodeticPoint& p) const;
+  GeodeticPoint to_geodetic(const Eigen::Vector3d& enu_m) const;
+  /// Convenience for 2D: east/north at the origin's altitude.
+  GeodeticPoint to_geodetic(const Eigen::Vector2d& en_m) const;
+
+ private:
+  struct Impl;
+  GeodeticPoint origin_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace umbra::geo

@@ -1,0 +1,74 @@
+#pragma once
+// Pose files shared by every tool (DEVELOPERS.md):
+//  - CSV, header "timestamp,x,y,heading,latitude,longitude" then extra columns;
+//  - TUM "timestamp x y z qx qy qz qw" (heading as a yaw quaternion, z = 0);
+//  - origin files "latitude longitude altitude" (the datasets' NAME.origin).
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/timed_pose.hpp"
+#include "geo/local_frame.hpp"
+
+namespace umbra::io {
+
+struct PoseRow {
+  double timestamp_s = 0.0;
+  Pose2 pose;  ///< map frame
+  double latitude_deg = std::numeric_limits<double>::quiet_NaN();
+  double longitude_deg = std::numeric_limits<double>::quiet_NaN();
+  std::vector<std::string> extra;  ///< one per extra column, as text
+};
+
+struct PoseTable {
+  std::vector<std::string> extra_columns;
+  std::vector<PoseRow> rows;
+};
+
+/// Reads a pose CSV; throws ParseError naming file, line and column.
+PoseTable read_pose_csv(const std::string& path);
+/// Reads TUM; throws ParseError.
+Trajectory read_tum(const std::string& path);
+/// CSV or TUM, sniffed from the first non-comment line.
+PoseTable read_poses(const std::string& path);
+
+void write_pose_csv(const std::string& path, const PoseTable& table);
+void write_tum(const std::string& path, const Trajectory& trajectory);
+
+/// Row-at-a-time CSV writer; "-" = stdout. Each row is flushed when line_buffered.
+class PoseCsvWriter {
+ public:
+  PoseCsvWriter(const std::string& path, const std::vector<std::string>& extra_columns, bool line_buffered = false);
+  ~PoseCsvWriter();
+  void write(const PoseRow& row);
+  void close();
+
+ private:
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  bool owns_ = false;
+  bool line_buffered_ = false;
+  std::size_t extra_count_ = 0;
+};
+
+/// Row-at-a-time TUM writer.
+class TumWriter {
+ public:
+  explicit TumWriter(const std::string& path, bool line_buffered = false);
+  ~TumWriter();
+  void write(const TimedPose& pose);
+  void close();
+
+ private:
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  bool owns_ = false;
+  bool line_buffered_ = false;
+};
+
+geo::GeodeticPoint read_origin(const std::string& path);
+void write_origin(const std::string& path, const geo::GeodeticPoint& origin);
+
+}  // namespace umbra::io

@@ -1,0 +1,1 @@
+# programs are added as they appear

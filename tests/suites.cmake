@@ -1,0 +1,7 @@
+# Test suites per stage; a suite without sources is skipped.
+# PROGRAMS: executables a suite runs end to end (built before it).
+umbra_add_test_suite(geo DEPS umbra_geo)
+umbra_add_test_suite(io DEPS umbra_io umbra_geo)
+umbra_add_test_suite(sim DEPS umbra_sim umbra_io PROGRAMS simulate)
+umbra_add_test_suite(eval DEPS umbra_eval umbra_viz umbra_io PROGRAMS evaluate)
+umbra_add_test_suite(optimization DEPS umbra_optimization)
