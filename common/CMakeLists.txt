@@ -5,7 +5,7 @@
 #        <- app                     (program support: options, progress, errors)
 # tests/layering_check.sh enforces the algorithm-never-includes-I/O rule.
 set(UMBRA_STAGES core geo scan registration optimization filter eval sim viz
-    mapping localization io config app)
+    mapping localization io config pipeline app)
 foreach(stage ${UMBRA_STAGES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})

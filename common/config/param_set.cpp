@@ -14,7 +14,7 @@
 namespace umbra::config {
 namespace {
 
-enum class Kind { kDouble, kInt, kBool, kString, kList };
+enum class Kind { kDouble, kInt, kBool, kString, kList, kCustom };
 
 std::string format_double(double v) {
   char buf[64];
@@ -75,6 +75,9 @@ struct ParamSet::Entry {
   std::string unit;
   std::string help;
   std::vector<std::string> choices;
+  std::function<std::string()> custom_format;
+  std::function<std::string(const std::string&)> custom_parse;
+  std::string custom_constraint;
 
   std::string format() const {
     switch (kind) {
@@ -87,6 +90,7 @@ struct ParamSet::Entry {
         for (std::size_t k = 0; k < list->size(); ++k) out += (k ? ", " : "") + format_double((*list)[k]);
         return out + "]";
       }
+      case Kind::kCustom: return custom_format();
     }
     return {};
   }
@@ -102,6 +106,7 @@ struct ParamSet::Entry {
         return c.empty() ? "text" : c;
       }
       case Kind::kList: return std::to_string(length) + " numbers, each " + range_text(range);
+      case Kind::kCustom: return custom_constraint;
     }
     return {};
   }
@@ -161,6 +166,11 @@ struct ParamSet::Entry {
         *list = values;
         return;
       }
+      case Kind::kCustom: {
+        const std::string why = custom_parse(text);
+        if (!why.empty()) throw ConfigError(origin, line, key, why);
+        return;
+      }
     }
   }
 };
@@ -208,6 +218,15 @@ void ParamSet::add(const std::string& key, std::vector<double>* field, std::size
   auto e = std::make_unique<Entry>();
   e->key = key, e->kind = Kind::kList, e->list = field, e->length = length, e->range = range, e->unit = unit,
   e->help = help;
+  add_entry(std::move(e));
+}
+
+void ParamSet::add_custom(const std::string& key, std::function<std::string()> format,
+                          std::function<std::string(const std::string&)> parse, const std::string& constraint,
+                          const std::string& unit, const std::string& help) {
+  auto e = std::make_unique<Entry>();
+  e->key = key, e->kind = Kind::kCustom, e->custom_format = std::move(format), e->custom_parse = std::move(parse),
+  e->custom_constraint = constraint, e->unit = unit, e->help = help;
   add_entry(std::move(e));
 }
 
@@ -281,7 +300,8 @@ void ParamSet::load_string(const std::string& yaml, const std::string& origin) {
     const auto line = static_cast<std::uint64_t>(value.Mark().line + 1);
     Entry& e = entry(key, origin, line);
     if (value.IsSequence()) {
-      if (e.kind != Kind::kList) throw ConfigError(origin, line, key, "expected a single value, got a list");
+      if (e.kind != Kind::kList && e.kind != Kind::kCustom)
+        throw ConfigError(origin, line, key, "expected a single value, got a list");
       std::string text = "[";
       for (std::size_t k = 0; k < value.size(); ++k) {
         if (!value[k].IsScalar()) throw ConfigError(origin, line, key, "expected a list of numbers");

@@ -34,6 +34,12 @@ class ParamSet {
   void add(const std::string& key, std::vector<double>* field, std::size_t length, Range range,
            const std::string& unit, const std::string& help);
 
+  /// A value with its own text form (enums, small vectors): `parse` returns an empty
+  /// string on success or the reason it failed; `constraint` describes valid values.
+  void add_custom(const std::string& key, std::function<std::string()> format,
+                  std::function<std::string(const std::string&)> parse, const std::string& constraint,
+                  const std::string& unit, const std::string& help);
+
   /// Sets one key from text; `origin` and `line` name where it came from. Throws ConfigError.
   void set(const std::string& key, const std::string& value, const std::string& origin = "--set",
            std::uint64_t line = 0);

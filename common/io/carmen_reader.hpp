@@ -5,6 +5,10 @@
 // robot_frontlaser_{offset,side_offset,angular_offset}; other message types are skipped
 // and counted. Every message keeps its line number.
 //
+// Laser geometry: ROBOTLASER1 carries it; FLASER's is implicit (CARMEN's guess,
+// see flaser_geometry in carmen_parse.cpp), with the maximum range of PARAM robot_front_laser_max,
+// else 80 m. Both are capped by CarmenReadOptions::max_range_limit_m.
+//
 // Errors: a malformed line throws ParseError naming file, line and field; with
 // lenient = true it is skipped, counted and the first few are kept as warnings.
 // Invalid ranges (NaN, negative, infinite) become NaN in the scan and are counted.
@@ -33,6 +37,11 @@ struct CarmenReadOptions {
   bool lenient = false;                        ///< skip and count malformed lines instead of throwing
   bool drop_non_increasing_timestamps = true;  ///< per message kind
   std::size_t max_warnings = 20;               ///< warnings kept in the stats
+  /// Scans get max_range_m = min(the logged maximum range, this). SICK LMS logs say
+  /// 81.9 m and write their error codes (81.83 dazzled ... 81.91 no return) just below
+  /// it, which must not become returns; the datasets' README: ">= 80 m means no
+  /// return". Infinity keeps the logged value.
+  double max_range_limit_m = 80.0;
 };
 
 struct CarmenReadStats {
@@ -48,6 +57,7 @@ struct CarmenReadStats {
   std::uint64_t malformed = 0;         ///< lenient mode: lines skipped
   std::uint64_t invalid_ranges = 0;    ///< range values that were NaN, negative or infinite
   std::uint64_t non_increasing = 0;    ///< messages dropped for a timestamp that did not increase
+  std::uint64_t invalid_utc = 0;       ///< NMEAGGA utc not a valid hhmmss: GpsFix.utc_s = NaN
   std::vector<std::string> warnings;   ///< "file:line: reason", at most max_warnings
   std::uint64_t scans() const { return flaser + robotlaser; }
 };

@@ -1,6 +1,10 @@
 #pragma once
 // Writes CARMEN 0.7 messages that any CARMEN tool (and CarmenReader) reads.
-// Gzip when the path ends in ".gz". Throws FileError on any write failure.
+// Gzip when the path ends in ".gz", "-" = stdout. Throws FileError on any write
+// failure, std::invalid_argument for a value that could not be read back (a
+// non-finite pose or timestamp, a PARAM name or value with blanks). Precision:
+// ranges 1 mm, poses 1e-6, timestamps 1e-6 s, scan geometry and mounting exact;
+// invalid (NaN) ranges are written as "nan".
 #include <memory>
 #include <string>
 
@@ -20,7 +24,11 @@ class CarmenWriter {
   void mounting(const SensorMounting& m);                ///< the three robot_frontlaser PARAM lines
   void odometry(const OdometryReading& odom);            ///< ODOM
   void robotlaser(const LaserScan& scan);                ///< ROBOTLASER1
-  void flaser(const LaserScan& scan);                    ///< FLASER (180-degree geometry)
+  /// FLASER: its geometry is implicit, so only scans of 180, 181, 360 or 361 beams
+  /// from -90 degrees at CARMEN's increment are accepted (else std::invalid_argument:
+  /// write ROBOTLASER1). The maximum range (80 m or PARAM robot_front_laser_max for
+  /// readers) and remissions are not written.
+  void flaser(const LaserScan& scan);
   /// NMEAGGA; latitude/longitude minutes written with `minute_decimals` decimals.
   void gps(const GpsFix& fix, int minute_decimals = 4);
   void close();

@@ -41,7 +41,11 @@ void write_tum(const std::string& path, const Trajectory& trajectory);
 class PoseCsvWriter {
  public:
   PoseCsvWriter(const std::string& path, const std::vector<std::string>& extra_columns, bool line_buffered = false);
-  ~PoseCsvWriter();
+  ~PoseCsvWriter();  ///< closes; errors are swallowed (call close() to see them)
+  PoseCsvWriter(const PoseCsvWriter&) = delete;
+  PoseCsvWriter& operator=(const PoseCsvWriter&) = delete;
+  /// Throws std::invalid_argument for a non-finite timestamp/x/y/heading or a wrong
+  /// number of extra values, FileError when the write fails.
   void write(const PoseRow& row);
   void close();
 
@@ -57,7 +61,9 @@ class PoseCsvWriter {
 class TumWriter {
  public:
   explicit TumWriter(const std::string& path, bool line_buffered = false);
-  ~TumWriter();
+  ~TumWriter();  ///< closes; errors are swallowed (call close() to see them)
+  TumWriter(const TumWriter&) = delete;
+  TumWriter& operator=(const TumWriter&) = delete;
   void write(const TimedPose& pose);
   void close();
 

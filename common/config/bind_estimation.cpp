@@ -1,0 +1,152 @@
+#include "config/bindings.hpp"
+
+namespace umbra::config {
+
+void bind(ParamSet& p, const std::string& prefix, registration::IcpConfig& c) {
+  const std::string k = prefix + ".";
+  p.add_custom(
+      k + "metric", [&c] { return std::string(registration::to_string(c.metric)); },
+      [&c](const std::string& text) -> std::string {
+        return registration::parse_icp_metric(text, &c.metric) ? "" : "'" + text + "' is not one of point_to_point | point_to_line";
+      },
+      "point_to_point | point_to_line", "",
+      "error metric: the paper's point_to_point closed form, or point_to_line");
+  p.add(k + "max_iterations", &c.max_iterations, {1, 1000}, "count", "more iterations than this: untrusted (paper: 30)");
+  p.add(k + "min_correspondences", &c.min_correspondences, {3, 100000}, "count",
+        "fewer final correspondences: untrusted (paper: 25)");
+  p.add(k + "gate_sigmas", &c.gate_sigmas, {0.5, 20.0}, "sigma",
+        "correspondence gate and prediction trust test, in sigmas of the prediction");
+  p.add(k + "min_gate_m", &c.min_gate_m, {0.0, 100.0}, "m", "smallest correspondence search radius");
+  p.add(k + "max_gate_m", &c.max_gate_m, {0.01, 100.0}, "m", "largest correspondence search radius");
+  p.add(k + "max_normal_angle_deg", &c.max_normal_angle_deg, {0.0, 180.0}, "deg",
+        "corresponding points' normals must agree within this");
+  p.add(k + "m_estimator", &c.m_estimator, "use the paper's M-estimator weights (else all weights 1)");
+  p.add(k + "convergence_translation_m", &c.convergence_translation_m, {1e-9, 1.0}, "m",
+        "converged when an iteration moves less than this ...");
+  p.add(k + "convergence_rotation_rad", &c.convergence_rotation_rad, {1e-10, 1.0}, "rad", "... and turns less than this");
+  p.add(k + "degeneracy_ratio", &c.degeneracy_ratio, {0.0, 1.0}, "",
+        "directions with less than this share of the strongest information are unconstrained");
+  p.add(k + "covariance_scale", &c.covariance_scale, {1e-3, 1e6}, "", "multiplies the estimated covariance");
+  p.add(k + "min_sigma_translation_m", &c.min_sigma_translation_m, {0.0, 10.0}, "m", "covariance floor, translation");
+  p.add(k + "min_sigma_rotation_rad", &c.min_sigma_rotation_rad, {0.0, 1.0}, "rad", "covariance floor, rotation");
+  p.add(k + "unconstrained_sigma_m", &c.unconstrained_sigma_m, {0.01, 1e6}, "m",
+        "sigma reported along an unconstrained direction");
+  p.add(k + "inlier_distance_m", &c.inlier_distance_m, {0.0, 100.0}, "m",
+        "final pairs closer than this count as inliers (match verification)");
+}
+
+void bind(ParamSet& p, const std::string& prefix, registration::CorrelativeConfig& c) {
+  const std::string k = prefix + ".";
+  p.add(k + "resolution_m", &c.resolution_m, {0.005, 10.0}, "m", "correlative search: finest translation step and grid cell");
+  p.add(k + "sigma_m", &c.sigma_m, {0.001, 10.0}, "m", "likelihood field blur");
+  p.add(k + "levels", &c.levels, {1, 12}, "count", "branch-and-bound pyramid levels");
+  p.add(k + "max_source_range_m", &c.max_source_range_m, {0.1, 1000.0}, "m", "source points farther than this are left out");
+  p.add(k + "max_source_points", &c.max_source_points, {1, 100000}, "points", "the source is thinned to at most this many");
+  p.add(k + "min_score", &c.min_score, {0.0, 1.0}, "", "mean likelihood below this: no match");
+}
+
+void bind(ParamSet& p, const std::string& prefix, filter::MotionNoiseConfig& c) {
+  const std::string k = prefix + ".";
+  p.add(k + "translation_sigma_per_m", &c.translation_sigma_per_m, {0.0, 10.0}, "m/m",
+        "odometry translation error (1 sigma) per metre travelled");
+  p.add(k + "rotation_sigma_per_rad", &c.rotation_sigma_per_rad, {0.0, 10.0}, "rad/rad",
+        "odometry heading error per radian turned");
+  p.add(k + "rotation_sigma_per_m", &c.rotation_sigma_per_m, {0.0, 10.0}, "rad/m",
+        "odometry heading error per metre travelled");
+  p.add(k + "min_translation_sigma_m", &c.min_translation_sigma_m, {0.0, 10.0}, "m", "floor per increment");
+  p.add(k + "min_rotation_sigma_rad", &c.min_rotation_sigma_rad, {0.0, 1.0}, "rad", "floor per increment");
+}
+
+void bind(ParamSet& p, const std::string& prefix, geo::GpsFilterConfig& c) {
+  const std::string k = prefix + ".";
+  p.add(k + "weakest_quality", &c.weakest_quality, {"rtk_fixed", "rtk_float", "dgps", "gps"},
+        "weakest GGA fix quality accepted");
+  p.add(k + "max_hdop", &c.max_hdop, {0.1, 100.0}, "", "fixes with a larger HDOP are not used");
+  p.add(k + "min_satellites", &c.min_satellites, {0, 64}, "count", "fixes with fewer satellites are not used");
+  p.add(k + "sigma_rtk_fixed_m", &c.sigma_rtk_fixed_m, {1e-4, 100.0}, "m", "1-sigma horizontal error of an RTK fixed fix");
+  p.add(k + "sigma_rtk_float_m", &c.sigma_rtk_float_m, {1e-4, 100.0}, "m", "... of an RTK float fix");
+  p.add(k + "sigma_dgps_m", &c.sigma_dgps_m, {1e-4, 100.0}, "m", "... of a DGPS fix");
+  p.add(k + "sigma_gps_m", &c.sigma_gps_m, {1e-4, 1000.0}, "m", "... of a plain GPS fix");
+}
+
+void bind(ParamSet& p, const std::string& prefix, mapping::GpsAnchorConfig& c) {
+  const std::string k = prefix + ".";
+  p.add(k + "mode", &c.mode, {"fixes", "poses"},
+        "fixes: each fix constrains a frame's position; poses: the paper's entry/exit pose constraints");
+  add_vector2(p, k + "antenna_in_robot_m", &c.antenna_in_robot_m, {-20.0, 20.0}, "m",
+              "GPS antenna position in the robot frame [x forward, y left]");
+  p.add(k + "max_time_to_frame_s", &c.max_time_to_frame_s, {0.0, 60.0}, "s",
+        "a fix farther in time from every map frame is not used");
+  p.add(k + "window_gap_s", &c.window_gap_s, {0.0, 1e6}, "s", "fixes further apart start a new GPS window");
+  p.add(k + "min_window_extent_m", &c.min_window_extent_m, {0.0, 1000.0}, "m",
+        "a window must span this much travel to give a heading");
+}
+
+void bind(ParamSet& p, const std::string& prefix, mapping::FrameSelectionConfig& c) {
+  const std::string k = prefix + ".";
+  p.add(k + "min_travel_m", &c.min_travel_m, {0.0, 100.0}, "m", "a new map frame after this much travel ...");
+  p.add(k + "min_turn_deg", &c.min_turn_deg, {0.0, 360.0}, "deg", "... or this much turn");
+  p.add(k + "min_points", &c.min_points, {3, 100000}, "points", "scans with fewer preprocessed points are skipped");
+}
+
+void bind(ParamSet& p, const std::string& prefix, optimization::OptimizerConfig& c) {
+  const std::string k = prefix + ".";
+  p.add(k + "max_rounds", &c.max_rounds, {1, 100}, "count", "Lu-Milios re-linearisation rounds at most");
+  p.add(k + "convergence_translation_m", &c.convergence_translation_m, {1e-12, 1.0}, "m",
+        "converged when no pose moves more than this in a round ...");
+  p.add(k + "convergence_heading_rad", &c.convergence_heading_rad, {1e-14, 1.0}, "rad", "... nor turns more than this");
+  p.add(k + "compute_covariances", &c.compute_covariances, "marginal covariance of every map frame");
+}
+
+void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig& c) {
+  const std::string k = prefix + ".";
+  p.add(k + "icp_covariance_scale", &c.icp_covariance_scale, {1e-3, 1e6}, "",
+        "registration covariances are inflated by this before entering the network");
+  p.add(k + "odometry_constraints", &c.odometry_constraints, "tie consecutive frames by odometry too");
+  p.add(k + "robust_scale", &c.robust_scale, {0.01, 1000.0}, "sigma",
+        "Cauchy kernel scale on registration constraints");
+  p.add(k + "max_mahalanobis", &c.max_mahalanobis, {0.1, 1e6}, "sigma",
+        "registration constraints further than this from the solution are dropped and the map solved again");
+  p.add(k + "calibrate_covariances", &c.calibrate_covariances,
+        "rescale registration and odometry covariances to their residuals (variance components)");
+  p.add(k + "calibration_rounds", &c.calibration_rounds, {0, 20}, "count", "variance component rounds at most");
+  p.add(k + "sequential.neighbours", &c.sequential.neighbours, {1, 100}, "frames",
+        "register each frame with this many predecessors");
+  p.add(k + "sequential.min_inlier_ratio", &c.sequential.min_inlier_ratio, {0.0, 1.0}, "",
+        "sequential matches explaining less of the scan are not used");
+  auto& l = c.loops;
+  p.add(k + "loops.enabled", &l.enabled, "close loops while building the network");
+  p.add(k + "loops.min_index_gap", &l.min_index_gap, {1, 100000}, "frames", "frames closer in sequence are not loop candidates");
+  p.add(k + "loops.base_radius_m", &l.base_radius_m, {0.0, 1000.0}, "m", "loop search radius right after a closure ...");
+  p.add(k + "loops.radius_per_m", &l.radius_per_m, {0.0, 1.0}, "m/m", "... growing with the travel since the last closure");
+  p.add(k + "loops.max_radius_m", &l.max_radius_m, {0.0, 1000.0}, "m", "largest loop search radius");
+  p.add(k + "loops.max_centre_distance_m", &l.max_centre_distance_m, {0.0, 1000.0}, "m",
+        "scan centres farther apart than this do not overlap");
+  p.add(k + "loops.max_candidates", &l.max_candidates, {0, 100}, "frames", "loop candidates per frame");
+  p.add(k + "loops.visit_gap", &l.visit_gap, {1, 100000}, "frames", "candidates closer in index are one visit");
+  p.add(k + "loops.base_sigma_translation_m", &l.base_sigma_translation_m, {0.001, 100.0}, "m",
+        "prediction sigma of a loop match right after a closure ...");
+  p.add(k + "loops.sigma_translation_per_m", &l.sigma_translation_per_m, {0.0, 1.0}, "m/m", "... growing with travel");
+  p.add(k + "loops.base_sigma_rotation_deg", &l.base_sigma_rotation_deg, {0.001, 180.0}, "deg", "rotation sigma likewise ...");
+  p.add(k + "loops.sigma_rotation_deg_per_m", &l.sigma_rotation_deg_per_m, {0.0, 10.0}, "deg/m", "... growing with travel");
+  p.add(k + "loops.max_sigma_translation_m", &l.max_sigma_translation_m, {0.001, 1000.0}, "m", "cap of the translation sigma");
+  p.add(k + "loops.max_sigma_rotation_deg", &l.max_sigma_rotation_deg, {0.001, 180.0}, "deg", "cap of the rotation sigma");
+  p.add(k + "loops.min_inlier_ratio", &l.min_inlier_ratio, {0.0, 1.0}, "", "a loop match must explain this share of the scan");
+  p.add(k + "loops.reoptimise_correction_m", &l.reoptimise_correction_m, {0.0, 100.0}, "m",
+        "re-optimise the network when a closure corrects a frame by more than this");
+  p.add(k + "loops.correlative_above_sigma_m", &l.correlative_above_sigma_m, {0.0, 1000.0}, "m",
+        "above this prediction sigma a correlative search seeds the loop match");
+  p.add(k + "loops.refine_sigma_translation_m", &l.refine_sigma_translation_m, {0.001, 100.0}, "m",
+        "ICP prediction sigma after the correlative search");
+  p.add(k + "loops.refine_sigma_rotation_deg", &l.refine_sigma_rotation_deg, {0.001, 180.0}, "deg", "and its rotation sigma");
+  config::bind(p, k + "loops.correlative", l.correlative);
+  auto& d = c.dense;
+  p.add(k + "dense.enabled", &d.enabled, "register every remaining overlapping pair before the final solve");
+  p.add(k + "dense.radius_m", &d.radius_m, {0.0, 1000.0}, "m", "pairs of frames closer than this ...");
+  p.add(k + "dense.max_centre_distance_m", &d.max_centre_distance_m, {0.0, 1000.0}, "m", "... with scan centres closer than this");
+  p.add(k + "dense.max_per_frame", &d.max_per_frame, {0, 100}, "frames", "at most this many per frame, one per visit");
+  p.add(k + "dense.sigma_translation_m", &d.sigma_translation_m, {0.001, 100.0}, "m", "prediction sigma of the optimised poses");
+  p.add(k + "dense.sigma_rotation_deg", &d.sigma_rotation_deg, {0.001, 180.0}, "deg", "rotation sigma likewise");
+}
+
+}  // namespace umbra::config

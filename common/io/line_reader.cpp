@@ -1,0 +1,158 @@
+#include "io/line_reader.hpp"
+
+#include <unistd.h>
+#include <zlib.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "io/error.hpp"
+
+namespace umbra::io {
+namespace {
+
+constexpr std::size_t kChunkBytes = 1u << 18;  // 256 KiB per gzread
+constexpr unsigned kGzBufferBytes = 1u << 17;  // zlib's own input buffer
+
+std::string zlib_message(gzFile file) {
+  int code = Z_OK;
+  const char* msg = gzerror(file, &code);
+  if (code == Z_ERRNO) return std::strerror(errno);
+  return msg && *msg ? msg : "zlib error " + std::to_string(code);
+}
+
+bool ends_with(const std::string& s, const char* suffix) {
+  const std::size_t n = std::strlen(suffix);
+  return s.size() >= n && s.compare(s.size() - n, n, suffix) == 0;
+}
+
+}  // namespace
+
+LineReader::LineReader(const std::string& path, std::size_t max_line_bytes)
+    : name_(path == "-" ? "<stdin>" : path), max_line_bytes_(max_line_bytes) {
+  if (path == "-") {
+    const int fd = dup(STDIN_FILENO);
+    if (fd < 0) throw FileError(name_, 0, "", std::string("cannot read standard input: ") + std::strerror(errno));
+    file_ = gzdopen(fd, "rb");
+    if (!file_) close(fd);
+  } else {
+    errno = 0;
+    file_ = gzopen(path.c_str(), "rb");
+  }
+  if (!file_)
+    throw FileError(name_, 0, "", std::string("cannot open: ") + (errno ? std::strerror(errno) : "out of memory"));
+  gzbuffer(file_, kGzBufferBytes);
+  buffer_.resize(kChunkBytes);
+}
+
+LineReader::~LineReader() {
+  if (file_) gzclose_r(file_);
+}
+
+// Moves the unread tail to the front, grows the buffer when a line fills it, and
+// appends one chunk. False at the end of the input.
+bool LineReader::fill() {
+  if (eof_) return false;
+  if (begin_ > 0) {
+    std::memmove(buffer_.data(), buffer_.data() + begin_, end_ - begin_);
+    end_ -= begin_, scanned_ -= begin_, begin_ = 0;
+  }
+  if (buffer_.size() - end_ < kChunkBytes / 2) {
+    if (buffer_.size() >= max_line_bytes_ + kChunkBytes)
+      throw ParseError(name_, line_number_ + 1, "", "line longer than " + std::to_string(max_line_bytes_) + " bytes");
+    buffer_.resize(buffer_.size() * 2);
+  }
+  const unsigned want = static_cast<unsigned>(buffer_.size() - end_);
+  const int got = gzread(file_, buffer_.data() + end_, want);
+  if (got < 0) throw FileError(name_, 0, "", "read error: " + zlib_message(file_));
+  end_ += static_cast<std::size_t>(got);
+  if (static_cast<unsigned>(got) < want) {
+    // Short read: the end of the input, or a gzip stream cut short (Z_BUF_ERROR).
+    int code = Z_OK;
+    gzerror(file_, &code);
+    // The complete lines read so far are still delivered; next() reports the cut.
+    if (code == Z_BUF_ERROR)
+      truncated_ = eof_ = true;
+    else if (code != Z_OK)
+      throw FileError(name_, 0, "", "read error: " + zlib_message(file_));
+    if (got == 0) eof_ = true;
+  }
+  return got > 0 || !eof_;
+}
+
+bool LineReader::next(std::string_view* line) {
+  for (;;) {
+    const char* start = buffer_.data() + scanned_;
+    const void* nl = std::memchr(start, '\n', end_ - scanned_);
+    if (nl) {
+      const std::size_t at = static_cast<std::size_t>(static_cast<const char*>(nl) - buffer_.data());
+      std::size_t len = at - begin_;
+      if (len > 0 && buffer_[at - 1] == '\r') --len;
+      *line = std::string_view(buffer_.data() + begin_, len);
+      begin_ = scanned_ = at + 1;
+      ++line_number_;
+      return true;
+    }
+    scanned_ = end_;
+    if (!fill()) break;
+  }
+  if (truncated_)  // the last, partial line is not delivered
+    throw FileError(name_, 0, "",
+                    "truncated gzip stream (unexpected end of file after line " + std::to_string(line_number_) + ")");
+  if (begin_ == end_) return false;
+  std::size_t len = end_ - begin_;  // a last line without "\n"
+  if (buffer_[end_ - 1] == '\r') --len;
+  *line = std::string_view(buffer_.data() + begin_, len);
+  begin_ = scanned_ = end_;
+  ++line_number_;
+  return true;
+}
+
+LineWriter::LineWriter(const std::string& path) : name_(path == "-" ? "<stdout>" : path) {
+  // "T": transparent (uncompressed) writing through the same interface.
+  const char* mode = ends_with(path, ".gz") ? "wb6" : "wbT";
+  if (path == "-") {
+    const int fd = dup(STDOUT_FILENO);
+    if (fd < 0) throw FileError(name_, 0, "", std::string("cannot write standard output: ") + std::strerror(errno));
+    file_ = gzdopen(fd, "wbT");
+    if (!file_) ::close(fd);
+  } else {
+    errno = 0;
+    file_ = gzopen(path.c_str(), mode);
+  }
+  if (!file_)
+    throw FileError(name_, 0, "",
+                    std::string("cannot open for writing: ") + (errno ? std::strerror(errno) : "out of memory"));
+  gzbuffer(file_, kGzBufferBytes);
+}
+
+LineWriter::~LineWriter() {
+  if (file_) gzclose_w(file_);
+}
+
+void LineWriter::write(std::string_view text) {
+  if (!file_) throw FileError(name_, 0, "", "write after close");
+  if (text.empty()) return;
+  const int n = gzwrite(file_, text.data(), static_cast<unsigned>(text.size()));
+  if (n <= 0 || static_cast<std::size_t>(n) != text.size())
+    throw FileError(name_, 0, "", "write failed: " + zlib_message(file_));
+}
+
+void LineWriter::flush() {
+  if (!file_) return;
+  if (gzflush(file_, Z_SYNC_FLUSH) != Z_OK) throw FileError(name_, 0, "", "write failed: " + zlib_message(file_));
+}
+
+void LineWriter::close() {
+  if (!file_) return;
+  gzFile f = file_;
+  file_ = nullptr;
+  errno = 0;
+  const int rc = gzclose_w(f);
+  if (rc != Z_OK)
+    throw FileError(name_, 0, "",
+                    std::string("write failed on close: ") +
+                        (rc == Z_ERRNO && errno ? std::strerror(errno) : "zlib error " + std::to_string(rc)));
+}
+
+}  // namespace umbra::io

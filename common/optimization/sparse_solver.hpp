@@ -1,0 +1,85 @@
+#pragma once
+// Sparse Cholesky solves of the map optimisation's normal equations (Yang et al. 2011,
+// section 3.4: V = (G^T C^-1 G)^-1 G^T C^-1 D, solved, never inverted) with CHOLMOD.
+// The pattern is analysed once (fill-reducing ordering, symbolic factor) and the values
+// re-factorised every round. CHOLMOD stays inside sparse_solver.cpp.
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "optimization/block_matrix.hpp"
+
+namespace umbra::optimization {
+
+enum class CholeskyMethod { kAuto, kSimplicial, kSupernodal };
+
+/// Fill-reducing ordering of the pose blocks (computed on the block pattern, so that the
+/// three variables of a pose stay together). kAuto: AMD, and METIS when AMD fills badly.
+enum class CholeskyOrdering { kAuto, kAmd, kMetis, kNesdis };
+
+/// How the diagonal blocks of the inverse are computed from the factor.
+enum class MarginalMethod {
+  kTakahashi,     ///< recurrence over the block pattern of L (marginals.hpp); the fast default
+  kSparseSolves,  ///< one sparse forward solve L y = P e per variable (cholmod_solve2 with Bset)
+};
+
+struct SolverOptions {
+  CholeskyMethod method = CholeskyMethod::kSimplicial;
+  CholeskyOrdering ordering = CholeskyOrdering::kAuto;
+};
+
+enum class FactorStatus {
+  kOk,
+  kNotPositiveDefinite,  ///< a pivot <= 0: the system is singular or indefinite
+  kFailed,               ///< CHOLMOD error (out of memory, invalid input, ...)
+};
+
+struct FactorReport {
+  FactorStatus status = FactorStatus::kOk;
+  std::string message;     ///< empty when kOk
+  int failed_column = -1;  ///< for kNotPositiveDefinite: a column of the original matrix
+  bool ok() const { return status == FactorStatus::kOk; }
+};
+
+struct SolverStats {
+  int dimension = 0;
+  long matrix_nonzeros = 0;    ///< stored upper triangle
+  double factor_nonzeros = 0;  ///< nnz(L) from the analysis
+  double factor_flops = 0;     ///< flop count of one factorisation from the analysis
+  bool supernodal = false;
+  bool block_aligned = false;  ///< each pose's 3 variables are consecutive in the ordering
+  double analyze_time_s = 0.0;
+};
+
+class SparseCholesky {
+ public:
+  explicit SparseCholesky(const SolverOptions& options = {});
+  ~SparseCholesky();
+  SparseCholesky(const SparseCholesky&) = delete;
+  SparseCholesky& operator=(const SparseCholesky&) = delete;
+
+  /// Fill-reducing ordering of the block pattern of `m`, expanded to its variables, and the
+  /// symbolic analysis; once, before any factorize().
+  FactorReport analyze(const SymmetricBlockMatrix& m);
+  /// Numeric factorisation A = L L^T (fill-reducing permutation) of the values of `m`,
+  /// which must have the analysed pattern.
+  FactorReport factorize(const SymmetricBlockMatrix& m);
+  /// x = A^-1 b with the current factor.
+  FactorReport solve(const Eigen::VectorXd& b, Eigen::VectorXd* x) const;
+  /// The 3x3 diagonal blocks of A^-1 with the current factor (a copy of it; the factor
+  /// stays usable). kTakahashi needs a block-aligned ordering (stats().block_aligned) and
+  /// falls back to kSparseSolves otherwise. kSparseSolves: with P A P^T = L L^T,
+  /// (A^-1)_bb = Y^T Y where Y = L^-1 P E_b and E_b the three unit columns of block b
+  /// (only the elimination-tree path of b is touched).
+  FactorReport inverse_diagonal_blocks(std::vector<Eigen::Matrix3d>* blocks,
+                                       MarginalMethod method = MarginalMethod::kTakahashi) const;
+
+  SolverStats stats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace umbra::optimization

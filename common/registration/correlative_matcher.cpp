@@ -1,0 +1,146 @@
+#include "registration/correlative_matcher.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "registration/likelihood_grid.hpp"
+
+namespace umbra::registration {
+namespace {
+
+struct Candidate {
+  int rotation = 0;
+  int dx = 0, dy = 0;  ///< translation in cells
+  double score = 0.0;  ///< sum of likelihoods (an upper bound above level 0)
+};
+
+class Search {
+ public:
+  Search(const LikelihoodGrid& grid, const std::vector<std::vector<Eigen::Vector2i>>& cells, int window_cells)
+      : grid_(grid), cells_(cells), window_(window_cells) {}
+
+  double score(int level, const Candidate& c) const {
+    double s = 0.0;
+    for (const auto& cell : cells_[static_cast<std::size_t>(c.rotation)])
+      s += static_cast<double>(grid_.at(level, cell.x() + c.dx, cell.y() + c.dy));
+    ++evaluated;
+    return s;
+  }
+
+  // Depth-first branch and bound below a candidate at `level`.
+  void branch(int level, const Candidate& c, Candidate* best) const {
+    if (level == 0) {
+      if (c.score > best->score) *best = c;
+      return;
+    }
+    const int step = 1 << (level - 1);
+    std::vector<Candidate> children;
+    children.reserve(4);
+    for (int ox = 0; ox <= step; ox += step)
+      for (int oy = 0; oy <= step; oy += step) {
+        Candidate child{c.rotation, c.dx + ox, c.dy + oy, 0.0};
+        if (child.dx > window_ || child.dy > window_) continue;
+        child.score = score(level - 1, child);
+        if (child.score > best->score) children.push_back(child);
+      }
+    std::sort(children.begin(), children.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+    for (const auto& child : children)
+      if (child.score > best->score) branch(level - 1, child, best);
+  }
+
+  mutable long evaluated = 0;
+
+ private:
+  const LikelihoodGrid& grid_;
+  const std::vector<std::vector<Eigen::Vector2i>>& cells_;
+  int window_;
+};
+
+std::vector<Eigen::Vector2d> thinned_source(const ScanPoints& source, const CorrelativeConfig& config) {
+  std::vector<Eigen::Vector2d> near;
+  for (const auto& p : source.points)
+    if (p.norm() <= config.max_source_range_m) near.push_back(p);
+  const std::size_t keep = static_cast<std::size_t>(std::max(1, config.max_source_points));
+  if (near.size() <= keep) return near;
+  std::vector<Eigen::Vector2d> out;
+  const double stride = static_cast<double>(near.size()) / static_cast<double>(keep);
+  for (std::size_t k = 0; k < keep; ++k) out.push_back(near[static_cast<std::size_t>(k * stride)]);
+  return out;
+}
+
+}  // namespace
+
+CorrelativeResult correlative_match(const ScanPoints& reference, const ScanPoints& source, const Pose2& guess,
+                                    const SearchWindow& window, const CorrelativeConfig& config) {
+  CorrelativeResult result;
+  result.pose = guess;
+  const std::vector<Eigen::Vector2d> src = thinned_source(source, config);
+  if (reference.empty() || src.empty()) return result;
+
+  // The grid covers the source's footprint at the guess, grown by the window.
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = Eigen::Vector2d::Constant(-1e300);
+  double max_range = 0.0;
+  for (const auto& p : src) {
+    const Eigen::Vector2d q = guess.transform(p);
+    lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+    max_range = std::max(max_range, p.norm());
+  }
+  const double margin = window.translation_m + window.rotation_rad * max_range + 3.0 * config.sigma_m;
+  lo -= Eigen::Vector2d::Constant(margin), hi += Eigen::Vector2d::Constant(margin);
+  std::vector<Eigen::Vector2d> ref;
+  for (const auto& p : reference.points)
+    if (p.x() >= lo.x() && p.y() >= lo.y() && p.x() <= hi.x() && p.y() <= hi.y()) ref.push_back(p);
+  const int levels = std::max(1, config.levels);
+  const LikelihoodGrid grid(ref, lo, hi, config.resolution_m, config.sigma_m, levels);
+
+  // Angular step: the farthest point moves about one cell (Olson's rule).
+  const double step = max_range > config.resolution_m
+                          ? std::acos(std::clamp(1.0 - 0.5 * (config.resolution_m * config.resolution_m) /
+                                                           (max_range * max_range), -1.0, 1.0))
+                          : window.rotation_rad;
+  const int half_rot = step > 0.0 ? static_cast<int>(std::ceil(window.rotation_rad / step)) : 0;
+  std::vector<std::vector<Eigen::Vector2i>> cells;
+  std::vector<double> angles;
+  for (int r = -half_rot; r <= half_rot; ++r) {
+    const double a = guess.heading + r * step;
+    const Pose2 rotated(guess.x, guess.y, a);
+    std::vector<Eigen::Vector2i> c;
+    c.reserve(src.size());
+    for (const auto& p : src) c.push_back(grid.cell(rotated.transform(p)));
+    cells.push_back(std::move(c));
+    angles.push_back(r * step);
+  }
+  result.rotations = static_cast<int>(cells.size());
+  const int window_cells = static_cast<int>(std::ceil(window.translation_m / config.resolution_m));
+  Search search(grid, cells, window_cells);
+
+  // Top-level candidates over the whole window, best first.
+  const int top = levels - 1;
+  const int top_step = 1 << top;
+  std::vector<Candidate> roots;
+  for (int r = 0; r < static_cast<int>(cells.size()); ++r)
+    for (int dx = -window_cells; dx <= window_cells; dx += top_step)
+      for (int dy = -window_cells; dy <= window_cells; dy += top_step) {
+        Candidate c{r, dx, dy, 0.0};
+        c.score = search.score(top, c);
+        roots.push_back(c);
+      }
+  std::sort(roots.begin(), roots.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+  const double n = static_cast<double>(src.size());
+  Candidate best{0, 0, 0, config.min_score * n};
+  for (const auto& c : roots) {
+    if (c.score <= best.score) break;
+    search.branch(top, c, &best);
+  }
+  result.evaluated = search.evaluated;
+  Candidate at_guess{half_rot, 0, 0, 0.0};
+  result.guess_score = search.score(0, at_guess) / n;
+  if (best.score <= config.min_score * n) return result;
+  result.found = true;
+  result.score = best.score / n;
+  result.pose = Pose2(guess.x + best.dx * config.resolution_m, guess.y + best.dy * config.resolution_m,
+                      wrap_angle(guess.heading + angles[static_cast<std::size_t>(best.rotation)]));
+  return result;
+}
+
+}  // namespace umbra::registration

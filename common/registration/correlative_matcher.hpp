@@ -1,0 +1,41 @@
+#pragma once
+// Global-in-a-window scan matching for loop closure, where the prediction may be
+// metres off and ICP's nearest neighbours would lock onto the wrong structure:
+// Olson's real-time correlative scan matching (2009) on a likelihood field of the
+// reference scan, searched exhaustively over translations and rotations of a window by
+// branch and bound on a multi-resolution maximum pyramid (as in Hess et al. 2016).
+// The best pose then seeds ICP (icp.hpp), which refines and verifies it.
+#include <vector>
+
+#include "core/pose2.hpp"
+#include "core/scan_points.hpp"
+
+namespace umbra::registration {
+
+struct CorrelativeConfig {
+  double resolution_m = 0.10;     ///< finest translation step and grid cell
+  double sigma_m = 0.15;          ///< likelihood field blur
+  int levels = 5;                 ///< pyramid levels (block of 2^(levels-1) cells at the top)
+  double max_source_range_m = 40.0;  ///< farther source points are left out (they set the angular step)
+  int max_source_points = 200;    ///< the source is thinned evenly to at most this many points
+  double min_score = 0.45;        ///< mean likelihood below this: no match
+};
+
+struct SearchWindow {
+  double translation_m = 3.0;  ///< +- around the guess, both axes
+  double rotation_rad = 0.1;   ///< +- around the guess
+};
+
+struct CorrelativeResult {
+  bool found = false;
+  Pose2 pose;              ///< source frame in the reference frame
+  double score = 0.0;      ///< mean likelihood of the source points at pose, 0..1
+  double guess_score = 0.0;  ///< the same at the guess
+  int rotations = 0;       ///< rotations searched
+  long evaluated = 0;      ///< candidate scores computed (all levels)
+};
+
+CorrelativeResult correlative_match(const ScanPoints& reference, const ScanPoints& source, const Pose2& guess,
+                                    const SearchWindow& window, const CorrelativeConfig& config);
+
+}  // namespace umbra::registration

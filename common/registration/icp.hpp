@@ -1,0 +1,102 @@
+#pragma once
+// Robust pairwise scan registration, Yang et al. 2011, section 2.
+//  - correspondences: nearest neighbour, within the odometry-predicted uncertainty,
+//    with compatible normal directions;
+//  - the paper's M-estimator weights lambda (full weight up to mean + sigma of the
+//    residuals, down-weighted up to mean + 3 sigma, zero beyond);
+//  - the paper's weighted closed-form rigid solution (metric point_to_point), or a
+//    point-to-line Gauss-Newton step (metric point_to_line) with the same weights;
+//  - iterate to convergence; trust tests at the end of section 2 (fewer than 25
+//    correspondences, more than 30 iterations, displacement outside the predicted
+//    uncertainty) plus a degeneracy test (a corridor constrains no motion along it).
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/pose2.hpp"
+#include "core/scan_points.hpp"
+#include "registration/kdtree2d.hpp"
+
+namespace umbra::registration {
+
+enum class IcpMetric { kPointToPoint, kPointToLine };
+
+const char* to_string(IcpMetric metric);
+/// "point_to_point" / "point_to_line"; false when unknown.
+bool parse_icp_metric(const std::string& text, IcpMetric* metric);
+
+struct IcpConfig {
+  IcpMetric metric = IcpMetric::kPointToLine;
+  int max_iterations = 30;        ///< trust test 2: more iterations than this = untrusted
+  int min_correspondences = 25;   ///< trust test 1
+  double gate_sigmas = 3.0;       ///< correspondence gate and trust test 3, in sigmas of the prediction
+  double min_gate_m = 0.25;       ///< smallest correspondence search radius
+  double max_gate_m = 5.0;        ///< largest correspondence search radius
+  double max_normal_angle_deg = 45.0;  ///< compatible normals
+  bool m_estimator = true;        ///< the paper's lambda weights; false: all weights 1
+  double convergence_translation_m = 1e-4;
+  double convergence_rotation_rad = 1e-5;
+  /// A direction whose information is below this fraction of the strongest is unconstrained.
+  double degeneracy_ratio = 2e-3;
+  double covariance_scale = 1.0;         ///< multiplies the estimated covariance
+  double min_sigma_translation_m = 0.005;  ///< covariance floor
+  double min_sigma_rotation_rad = 0.0005;
+  double unconstrained_sigma_m = 100.0;  ///< sigma reported along an unconstrained direction
+  double inlier_distance_m = 0.15;       ///< residual below which a final pair counts as an inlier
+};
+
+/// The prediction (from odometry or the current map estimate) that starts ICP and
+/// bounds it: the pose of the source scan in the reference frame and its 1-sigma.
+struct IcpPrior {
+  Pose2 guess;
+  double sigma_translation_m = 0.3;
+  double sigma_rotation_rad = 0.05;
+};
+
+enum TrustFailure : unsigned {
+  kTrustOk = 0,
+  kTooFewCorrespondences = 1u << 0,
+  kTooManyIterations = 1u << 1,
+  kOutsidePrediction = 1u << 2,
+  kNumericalFailure = 1u << 3,
+};
+
+struct IcpResult {
+  Pose2 pose;  ///< source scan frame expressed in the reference frame
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();  ///< of (x, y, heading) of pose
+  bool converged = false;
+  bool trusted = false;
+  unsigned trust_failures = kTrustOk;
+  bool degenerate = false;  ///< some direction is unconstrained (see degenerate_direction)
+  Eigen::Vector3d degenerate_direction = Eigen::Vector3d::Zero();  ///< weakest direction (x, y, heading*L)
+  int iterations = 0;
+  int correspondences = 0;       ///< with non-zero weight in the final iteration
+  double rms_residual_m = 0.0;   ///< weighted, final iteration
+  double overlap = 0.0;          ///< correspondences / source points
+  double inlier_ratio = 0.0;     ///< final pairs with residual < inlier_distance_m / source points
+};
+
+/// A reference scan ready for matching: its points, normals and search tree.
+class ReferenceScan {
+ public:
+  ReferenceScan() = default;
+  explicit ReferenceScan(ScanPoints scan);
+  const ScanPoints& scan() const { return scan_; }
+  const KdTree2D& tree() const { return tree_; }
+  bool empty() const { return scan_.empty(); }
+
+ private:
+  ScanPoints scan_;
+  KdTree2D tree_;
+};
+
+/// Registers `source` (in its own frame) against `reference`, starting from prior.guess.
+IcpResult align(const ReferenceScan& reference, const ScanPoints& source, const IcpPrior& prior,
+                const IcpConfig& config);
+
+/// The paper's M-estimator coefficient for a residual e given the residuals' mean and
+/// standard deviation. Between mean + sigma and mean + 3 sigma the weight decays as
+/// (mean + sigma) / e, which is continuous at mean + sigma.
+double m_estimator_weight(double e, double mean, double sigma);
+
+}  // namespace umbra::registration

@@ -1,0 +1,60 @@
+#pragma once
+// The steps of one ICP iteration (Yang et al. 2011, section 2), kept apart so each can
+// be tested on its own: correspondences, M-estimator weights, the rigid solution, and
+// the information matrix the covariance and the degeneracy test come from.
+#include <Eigen/Core>
+#include <vector>
+
+#include "registration/icp.hpp"
+
+namespace umbra::registration {
+
+struct Correspondence {
+  int source = 0;
+  int reference = 0;
+  double residual = 0.0;  ///< |e|: point distance, or |point-to-line distance|
+  double weight = 1.0;    ///< lambda
+};
+
+/// Nearest reference point of each source point placed at `pose`, within the
+/// per-point gate (prior uncertainty at the point's lever arm) and with a compatible normal.
+void find_correspondences(const ReferenceScan& reference, const ScanPoints& source, const Pose2& pose,
+                          const IcpPrior& prior, const IcpConfig& config, std::vector<Correspondence>* out);
+
+/// Sets the paper's lambda weights from the residuals' mean and standard deviation
+/// (all 1 when disabled). Returns the number of correspondences with non-zero weight.
+int weigh_correspondences(std::vector<Correspondence>* pairs, bool m_estimator);
+
+/// Weighted closed-form rigid transform (the paper's arctan / centroid solution)
+/// mapping source points onto their correspondences. False when the weights vanish.
+bool solve_point_to_point(const ReferenceScan& reference, const ScanPoints& source,
+                          const std::vector<Correspondence>& pairs, Pose2* pose);
+
+/// Information matrix H = sum lambda J^T J of the weighted error at `pose`, and the
+/// weighted sum of squared residuals, for either metric.
+struct Information {
+  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d g = Eigen::Vector3d::Zero();  ///< sum lambda J^T r (gradient / 2)
+  double weighted_sq_sum = 0.0;
+  double weight_sum = 0.0;
+  int residual_dims = 1;  ///< 1 per pair (point-to-line) or 2 (point-to-point)
+};
+Information accumulate(const ReferenceScan& reference, const ScanPoints& source,
+                       const std::vector<Correspondence>& pairs, const Pose2& pose, IcpMetric metric);
+
+/// Solves H delta = -g in the eigenbasis of H, leaving out directions whose
+/// information is below degeneracy_ratio of the largest (after scaling heading by
+/// `lever_m` so units compare). Returns false when H is not usable at all.
+bool solve_constrained_step(const Information& info, double lever_m, double degeneracy_ratio,
+                            Eigen::Vector3d* delta);
+
+/// Covariance of the estimate from the final information (sigma^2 H^-1 in the
+/// constrained directions, unconstrained_sigma_m along degenerate ones, floors applied).
+struct CovarianceResult {
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
+  bool degenerate = false;
+  Eigen::Vector3d weakest_direction = Eigen::Vector3d::Zero();
+};
+CovarianceResult estimate_covariance(const Information& info, double lever_m, const IcpConfig& config);
+
+}  // namespace umbra::registration

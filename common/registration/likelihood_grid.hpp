@@ -1,0 +1,39 @@
+#pragma once
+// A likelihood field of a reference scan (Olson 2009, "Real-time correlative scan
+// matching"): each cell holds exp(-d^2 / 2 sigma^2) of its distance d to the nearest
+// reference point, and a pyramid of block-maximum grids so a branch-and-bound search
+// can bound the score of a whole block of translations at once.
+#include <Eigen/Core>
+#include <vector>
+
+namespace umbra::registration {
+
+class LikelihoodGrid {
+ public:
+  /// Covers `min`..`max` (reference frame, m) at `resolution_m`; `levels` pyramid levels
+  /// (level l: maximum over 2^l x 2^l blocks of level 0).
+  LikelihoodGrid(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& min, const Eigen::Vector2d& max,
+                 double resolution_m, double sigma_m, int levels);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int levels() const { return static_cast<int>(level_.size()); }
+  double resolution() const { return resolution_; }
+  const Eigen::Vector2d& origin() const { return origin_; }
+  /// Cell of a point (may be outside the grid).
+  Eigen::Vector2i cell(const Eigen::Vector2d& p) const;
+  /// Value at a cell of a level; 0 outside.
+  float at(int level, int cx, int cy) const {
+    if (cx < 0 || cy < 0 || cx >= width_ || cy >= height_) return 0.0f;
+    return level_[static_cast<std::size_t>(level)][static_cast<std::size_t>(cy) * static_cast<std::size_t>(width_) +
+                                                   static_cast<std::size_t>(cx)];
+  }
+
+ private:
+  double resolution_;
+  Eigen::Vector2d origin_;
+  int width_ = 0, height_ = 0;
+  std::vector<std::vector<float>> level_;
+};
+
+}  // namespace umbra::registration

@@ -1,0 +1,59 @@
+#include "mapper/map_assembly.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "geo/local_frame.hpp"
+
+namespace umbra::mapper {
+
+Map assemble_map(const std::vector<mapping::KeyFrame>& frames, const FramePoses& poses, bool georeferenced,
+                 const GeodeticPoint& origin, const SensorMounting& mounting,
+                 std::vector<std::pair<std::string, std::string>> provenance) {
+  Map map;
+  map.georeferenced = georeferenced;
+  map.origin = origin;
+  map.mounting = mounting;
+  map.provenance = std::move(provenance);
+  map.frames.reserve(frames.size());
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    MapFrame f;
+    f.id = static_cast<std::uint32_t>(k);
+    f.timestamp_s = frames[k].timestamp_s;
+    f.pose = poses.poses[k];
+    f.covariance = k < poses.covariances.size() ? poses.covariances[k] : Eigen::Matrix3d::Zero();
+    f.scan = frames[k].scan;
+    map.frames.push_back(std::move(f));
+  }
+  return map;
+}
+
+namespace {
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
+  return buf;
+}
+}  // namespace
+
+io::PoseTable frame_pose_table(const Map& map) {
+  io::PoseTable table;
+  table.extra_columns = {"frame_id", "sigma_x", "sigma_y", "sigma_heading", "points"};
+  const geo::LocalFrame frame(map.origin);
+  for (const MapFrame& f : map.frames) {
+    io::PoseRow row;
+    row.timestamp_s = f.timestamp_s;
+    row.pose = f.pose;
+    if (map.georeferenced) {
+      const GeodeticPoint g = frame.to_geodetic(Eigen::Vector2d(f.pose.x, f.pose.y));
+      row.latitude_deg = g.latitude_deg, row.longitude_deg = g.longitude_deg;
+    }
+    row.extra = {std::to_string(f.id), fixed(std::sqrt(std::max(0.0, f.covariance(0, 0))), 4),
+                 fixed(std::sqrt(std::max(0.0, f.covariance(1, 1))), 4),
+                 fixed(std::sqrt(std::max(0.0, f.covariance(2, 2))), 6), std::to_string(f.scan.size())};
+    table.rows.push_back(std::move(row));
+  }
+  return table;
+}
+
+}  // namespace umbra::mapper

@@ -1,0 +1,25 @@
+#pragma once
+// From optimised frame poses to the shareable map and the per-frame pose table.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/map.hpp"
+#include "io/pose_file.hpp"
+#include "mapping/keyframes.hpp"
+
+namespace umbra::mapper {
+
+struct FramePoses {
+  std::vector<Pose2> poses;
+  std::vector<Eigen::Matrix3d> covariances;  ///< may be empty
+};
+
+Map assemble_map(const std::vector<mapping::KeyFrame>& frames, const FramePoses& poses, bool georeferenced,
+                 const GeodeticPoint& origin, const SensorMounting& mounting,
+                 std::vector<std::pair<std::string, std::string>> provenance);
+
+/// One row per map frame: shared pose columns, then frame_id, sigma_x, sigma_y, sigma_heading, points.
+io::PoseTable frame_pose_table(const Map& map);
+
+}  // namespace umbra::mapper

@@ -1,0 +1,174 @@
+#include "mapper/mapper_app.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "app/options.hpp"
+#include "app/progress.hpp"
+#include "geo/local_frame.hpp"
+#include "io/error.hpp"
+#include "io/map_file.hpp"
+#include "io/png.hpp"
+#include "io/pose_file.hpp"
+#include "mapper/frame_collector.hpp"
+#include "mapper/map_assembly.hpp"
+#include "mapper/mapper_config.hpp"
+#include "mapper/summary.hpp"
+#include "pipeline/map_picture.hpp"
+
+namespace umbra::mapper {
+namespace {
+
+struct Args {
+  std::string log, out, poses, tum, picture, trajectory, trajectory_origin;
+  std::vector<std::string> configs, sets;
+  bool print_config = false, lenient = false, no_picture = false, quiet = false;
+};
+
+std::string default_picture_path(const std::string& map_path) {
+  const auto slash = map_path.find_last_of('/');
+  const auto dot = map_path.find_last_of('.');
+  const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+  return (has_ext ? map_path.substr(0, dot) : map_path) + ".png";
+}
+
+// A progress bar per stage, created on first report.
+mapping::ProgressCallback progress_bars(std::map<std::string, std::unique_ptr<app::Progress>>* bars, bool enabled) {
+  return [bars, enabled](const std::string& stage, std::size_t done, std::size_t total) {
+    auto& bar = (*bars)[stage];
+    if (!bar) bar = std::make_unique<app::Progress>(stage, total, enabled);
+    bar->update(done);
+    if (done >= total) bar->finish();
+  };
+}
+
+std::vector<std::pair<std::string, std::string>> provenance(const Args& a, const config::ParamSet& params,
+                                                            const std::string& method) {
+  return {{"tool", "umbra mapper"},
+          {"version", "0.1.0"},
+          {"source_log", a.log},
+          {"method", method},
+          {"parameters", params.to_yaml("mapper parameters used")}};
+}
+
+FramePoses poses_from_trajectory(const std::vector<mapping::KeyFrame>& frames, const Trajectory& traj,
+                                 std::vector<mapping::KeyFrame>* kept) {
+  FramePoses out;
+  for (const auto& f : frames) {
+    auto it = std::lower_bound(traj.begin(), traj.end(), f.timestamp_s,
+                               [](const TimedPose& p, double t) { return p.timestamp_s < t; });
+    if (it == traj.end()) continue;
+    Pose2 pose;
+    if (std::abs(it->timestamp_s - f.timestamp_s) < 1e-3) {
+      pose = it->pose;
+    } else if (it == traj.begin()) {
+      continue;
+    } else {
+      const auto prev = it - 1;
+      pose = interpolate(prev->pose, it->pose, (f.timestamp_s - prev->timestamp_s) / (it->timestamp_s - prev->timestamp_s));
+    }
+    kept->push_back(f);
+    out.poses.push_back(pose);
+    out.covariances.push_back(Eigen::Matrix3d::Zero());
+  }
+  return out;
+}
+
+}  // namespace
+
+int run(int argc, char** argv) {
+  const auto start = std::chrono::steady_clock::now();
+  Args a;
+  app::Options opt("mapper", "--log LOG --out MAP [options]",
+                   "Builds a precise, geo-referenced map from a logged drive (Yang et al. 2011): scans are clustered\n"
+                   "and filtered, normals estimated, map frames chosen along the path, registered pairwise by robust\n"
+                   "ICP into a constraint network, and all frame poses solved together by Lu-Milios optimisation\n"
+                   "anchored by the GPS fixes at the entry and exit of the blocked area.");
+  opt.value("log", "LOG", "CARMEN log, plain or gzip ('-' for standard input)", &a.log, true);
+  opt.value("out", "MAP", "map file to write (atomically)", &a.out, true);
+  opt.value("poses", "CSV", "also write one row per map frame: timestamp,x,y,heading,latitude,longitude,...", &a.poses);
+  opt.value("tum", "FILE", "also write the map frame poses as TUM", &a.tum);
+  opt.value("picture", "PNG", "where to draw the map (default: MAP with .png)", &a.picture);
+  opt.flag("no-picture", "do not draw the map", &a.no_picture);
+  opt.value("trajectory", "TUM", "build the map from these robot poses instead of optimising (e.g. a survey INS run)",
+            &a.trajectory);
+  opt.value("trajectory-origin", "LAT,LON,ALT", "geodetic origin of the --trajectory east/north frame", &a.trajectory_origin);
+  opt.flag("lenient", "skip and count malformed log lines instead of stopping", &a.lenient);
+  opt.flag("quiet", "no progress bars", &a.quiet);
+  opt.config_options(&a.configs, &a.sets, &a.print_config);
+  opt.epilog("Example:\n  mapper --log drive.log.gz --out campus.map --poses campus-frames.csv");
+  if (!opt.parse(argc, argv)) return 0;
+
+  MapperConfig config;
+  config::ParamSet params = bind(config);
+  params.apply(a.configs, a.sets);
+  if (a.print_config) {
+    std::cout << params.to_yaml("umbra mapper configuration (build/bin/mapper --print-config)");
+    return 0;
+  }
+  if (!a.trajectory.empty() && a.trajectory_origin.empty())
+    throw app::UsageError("--trajectory needs --trajectory-origin LAT,LON,ALT");
+
+  const CollectedDrive drive = collect_frames(a.log, config, a.lenient);
+  std::fprintf(stderr, "mapper: %s: %zu map frames from %llu scans, %llu of %llu GPS fixes accepted (%.2f s)\n",
+               a.log.c_str(), drive.frames.size(), static_cast<unsigned long long>(drive.scans),
+               static_cast<unsigned long long>(drive.fixes_accepted), static_cast<unsigned long long>(drive.fixes),
+               drive.seconds);
+  if (drive.frames.size() < 2)
+    throw ParseError(a.log, 0, "", "only " + std::to_string(drive.frames.size()) +
+                                       " usable map frames (need 2): too few scans with enough points");
+
+  Map map;
+  std::unique_ptr<mapping::MappingResult> result;
+  std::vector<Pose2> dead_reckoning;
+  if (!a.trajectory.empty()) {
+    const std::vector<double> o = app::parse_number_list("trajectory-origin", a.trajectory_origin, 3);
+    const GeodeticPoint origin{o[0], o[1], o[2]};
+    std::vector<mapping::KeyFrame> kept;
+    const FramePoses poses = poses_from_trajectory(drive.frames, io::read_tum(a.trajectory), &kept);
+    if (kept.size() < 2) throw ParseError(a.trajectory, 0, "", "covers fewer than 2 map frames in time");
+    map = assemble_map(kept, poses, true, origin, drive.mounting, provenance(a, params, "given trajectory " + a.trajectory));
+  } else {
+    if (!drive.has_origin)
+      std::fprintf(stderr, "mapper: no usable GPS fix: the map is in the odometry frame with the first pose fixed\n");
+    std::map<std::string, std::unique_ptr<app::Progress>> bars;
+    result = std::make_unique<mapping::MappingResult>(
+        mapping::build_map(drive.frames, drive.gps, config.mapping, progress_bars(&bars, !a.quiet)));
+    if (!result->ok) throw std::runtime_error(result->message);
+    map = assemble_map(drive.frames, {result->poses, result->covariances}, drive.has_origin, drive.origin,
+                       drive.mounting, provenance(a, params, "optimised: Lu-Milios over ICP and GPS constraints"));
+    dead_reckoning = result->initial_poses;
+  }
+
+  io::write_map(a.out, map);
+  std::fprintf(stderr, "mapper: wrote %s (%zu frames)\n", a.out.c_str(), map.frames.size());
+  if (!a.poses.empty()) io::write_pose_csv(a.poses, frame_pose_table(map)), std::fprintf(stderr, "mapper: wrote %s\n", a.poses.c_str());
+  if (!a.tum.empty()) {
+    Trajectory t;
+    for (const auto& f : map.frames) t.push_back({f.timestamp_s, f.pose});
+    io::write_tum(a.tum, t);
+    std::fprintf(stderr, "mapper: wrote %s\n", a.tum.c_str());
+  }
+  if (!a.no_picture && config.picture_width_px > 0) {
+    pipeline::MapPictureOptions po;
+    po.width_px = config.picture_width_px;
+    po.title = "umbra map: " + a.log;
+    po.dead_reckoning = dead_reckoning;
+    if (result)
+      for (const auto& e : result->edges)
+        if (e.kind == mapping::NetworkEdge::Kind::kLoop || e.kind == mapping::NetworkEdge::Kind::kDense)
+          po.loop_edges.emplace_back(e.from, e.to);
+    for (const auto& g : drive.gps) po.gps_fixes.push_back(g.position_m);
+    const std::string path = a.picture.empty() ? default_picture_path(a.out) : a.picture;
+    io::write_png(path, pipeline::map_figure(map, po).render());
+    std::fprintf(stderr, "mapper: wrote %s\n", path.c_str());
+  }
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cerr << format_summary(drive, result.get(), total);
+  return 0;
+}
+
+}  // namespace umbra::mapper

@@ -1,0 +1,195 @@
+// Block pattern of the normal matrix and its CHOLMOD solves (Yang et al. 2011,
+// section 3.4: V = (G^T C^-1 G)^-1 G^T C^-1 D, solved, never inverted).
+#include "optimization/sparse_solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <random>
+
+#include "optimization/block_matrix.hpp"
+#include "optimization/marginals.hpp"
+
+namespace umbra::optimization {
+namespace {
+
+// A random symmetric positive-definite block matrix over the pattern of `pairs`,
+// built as sum over pairs of J^T J with random 3x6 Jacobians plus a diagonal lift.
+struct RandomSystem {
+  SymmetricBlockMatrix sparse;
+  Eigen::MatrixXd dense;
+};
+
+RandomSystem random_system(int blocks, const std::vector<std::pair<int, int>>& pairs, std::mt19937* rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  RandomSystem s{SymmetricBlockMatrix(blocks, pairs), Eigen::MatrixXd::Zero(3 * blocks, 3 * blocks)};
+  auto random3 = [&] {
+    Eigen::Matrix3d m;
+    for (int k = 0; k < 9; ++k) m(k / 3, k % 3) = n(*rng);
+    return m;
+  };
+  for (const auto& [a, b] : pairs) {
+    const Eigen::Matrix3d ja = random3(), jb = random3();
+    s.sparse.add_diagonal(a, ja.transpose() * ja);
+    s.sparse.add_diagonal(b, jb.transpose() * jb);
+    s.sparse.add_off_diagonal(s.sparse.find_slot(a, b), a, ja.transpose() * jb);
+    s.dense.block<3, 3>(3 * a, 3 * a) += ja.transpose() * ja;
+    s.dense.block<3, 3>(3 * b, 3 * b) += jb.transpose() * jb;
+    s.dense.block<3, 3>(3 * a, 3 * b) += ja.transpose() * jb;
+    s.dense.block<3, 3>(3 * b, 3 * a) += jb.transpose() * ja;
+  }
+  for (int a = 0; a < blocks; ++a) {
+    s.sparse.add_diagonal(a, Eigen::Matrix3d::Identity());
+    s.dense.block<3, 3>(3 * a, 3 * a) += Eigen::Matrix3d::Identity();
+  }
+  return s;
+}
+
+std::vector<std::pair<int, int>> ring_with_chords(int blocks) {
+  std::vector<std::pair<int, int>> pairs;
+  for (int a = 0; a < blocks; ++a) pairs.emplace_back(a, (a + 1) % blocks);
+  for (int a = 0; a + 7 < blocks; a += 3) pairs.emplace_back(a + 7, a);  // reversed order on purpose
+  pairs.emplace_back(2, 3);                                              // duplicate
+  return pairs;
+}
+
+TEST(SymmetricBlockMatrix, PatternIsSortedUpperTriangle) {
+  const SymmetricBlockMatrix m(4, {{3, 1}, {0, 1}, {1, 0}});
+  const auto& p = m.column_starts();
+  const auto& i = m.row_indices();
+  ASSERT_EQ(p.size(), 13u);
+  // Columns of block 0: diagonal only (1, 2, 3 entries); block 1: block 0 above + diagonal.
+  EXPECT_EQ(p[3] - p[0], 6);
+  EXPECT_EQ(p[4] - p[3], 3 + 1);
+  for (int col = 0; col < 12; ++col) {
+    for (int k = p[col]; k < p[col + 1]; ++k) {
+      EXPECT_LE(i[k], col);
+      if (k > p[col]) {
+        EXPECT_LT(i[k - 1], i[k]);
+      }
+    }
+  }
+  EXPECT_GE(m.find_slot(1, 3), 0);
+  EXPECT_EQ(m.find_slot(1, 3), m.find_slot(3, 1));
+  EXPECT_EQ(m.find_slot(0, 2), -1);
+  EXPECT_EQ(m.find_slot(2, 2), -1);
+}
+
+TEST(SymmetricBlockMatrix, OffDiagonalBlocksLandTransposedWhenGivenFromBelow) {
+  SymmetricBlockMatrix m(3, {{2, 0}});
+  Eigen::Matrix3d b;
+  b << 1, 2, 3, 4, 5, 6, 7, 8, 9;
+  m.add_off_diagonal(m.find_slot(0, 2), 2, b);  // block (2, 0) = b, so block (0, 2) = b^T
+  const Eigen::MatrixXd d = m.to_dense();
+  EXPECT_LT((d.block<3, 3>(6, 0) - b).norm(), 1e-15);
+  EXPECT_LT((d.block<3, 3>(0, 6) - b.transpose()).norm(), 1e-15);
+}
+
+TEST(SparseCholesky, SolveMatchesDenseLdltOverRepeatedFactorisations) {
+  std::mt19937 rng(3);
+  const int blocks = 40;
+  const auto pairs = ring_with_chords(blocks);
+  SparseCholesky solver;
+  ASSERT_TRUE(solver.analyze(SymmetricBlockMatrix(blocks, pairs)).ok());
+  for (int round = 0; round < 3; ++round) {  // same pattern, new values: analysed once
+    const RandomSystem s = random_system(blocks, pairs, &rng);
+    EXPECT_LT((s.sparse.to_dense() - s.dense).cwiseAbs().maxCoeff(), 1e-12);
+    ASSERT_TRUE(solver.factorize(s.sparse).ok());
+    const Eigen::VectorXd b = Eigen::VectorXd::Random(3 * blocks);
+    Eigen::VectorXd x;
+    ASSERT_TRUE(solver.solve(b, &x).ok());
+    const Eigen::VectorXd reference = s.dense.ldlt().solve(b);
+    EXPECT_LT((x - reference).norm() / reference.norm(), 1e-10);
+  }
+  EXPECT_EQ(solver.stats().dimension, 3 * blocks);
+  EXPECT_GT(solver.stats().factor_nonzeros, 0.0);
+}
+
+TEST(SparseCholesky, InverseDiagonalBlocksMatchDenseInverse) {
+  const int blocks = 30;
+  for (CholeskyMethod method : {CholeskyMethod::kSimplicial, CholeskyMethod::kSupernodal}) {
+    for (CholeskyOrdering ordering :
+         {CholeskyOrdering::kAuto, CholeskyOrdering::kAmd, CholeskyOrdering::kMetis, CholeskyOrdering::kNesdis}) {
+      for (MarginalMethod marginals : {MarginalMethod::kTakahashi, MarginalMethod::kSparseSolves}) {
+        std::mt19937 rng(4);
+        const auto pairs = ring_with_chords(blocks);
+        const RandomSystem s = random_system(blocks, pairs, &rng);
+        SparseCholesky solver(SolverOptions{method, ordering});
+        ASSERT_TRUE(solver.analyze(s.sparse).ok());
+        EXPECT_TRUE(solver.stats().block_aligned);
+        ASSERT_TRUE(solver.factorize(s.sparse).ok());
+        std::vector<Eigen::Matrix3d> inv;
+        ASSERT_TRUE(solver.inverse_diagonal_blocks(&inv, marginals).ok());
+        ASSERT_EQ(inv.size(), static_cast<std::size_t>(blocks));
+        const Eigen::MatrixXd reference = s.dense.ldlt().solve(Eigen::MatrixXd::Identity(3 * blocks, 3 * blocks));
+        for (int a = 0; a < blocks; ++a)
+          EXPECT_LT((inv[a] - reference.block<3, 3>(3 * a, 3 * a)).cwiseAbs().maxCoeff(), 1e-12) << "block " << a;
+        // The factor is still usable afterwards (the blocks used a copy).
+        Eigen::VectorXd x;
+        EXPECT_TRUE(solver.solve(Eigen::VectorXd::Ones(3 * blocks), &x).ok());
+        EXPECT_LT((s.dense * x - Eigen::VectorXd::Ones(3 * blocks)).norm(), 1e-9);
+      }
+    }
+  }
+}
+
+TEST(Takahashi, DiagonalBlocksOfAHandBuiltFactorMatchTheDenseInverse) {
+  // A full (hence chordal) lower block-triangular factor of 6 blocks, and an arrow one.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (bool arrow : {false, true}) {
+    const int nb = 6;
+    BlockFactor f;
+    f.columns.resize(nb);
+    Eigen::MatrixXd l = Eigen::MatrixXd::Zero(3 * nb, 3 * nb);
+    for (int j = 0; j < nb; ++j) {
+      Eigen::Matrix3d d = Eigen::Matrix3d::Zero();
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c <= r; ++c) d(r, c) = r == c ? 1.5 + u(rng) * 0.5 : u(rng);
+      f.columns[j].diagonal = d;
+      l.block<3, 3>(3 * j, 3 * j) = d;
+      for (int i = j + 1; i < nb; ++i) {
+        if (arrow && i != nb - 1) continue;
+        Eigen::Matrix3d b;
+        for (int k = 0; k < 9; ++k) b(k / 3, k % 3) = u(rng);
+        f.columns[j].rows.push_back(i);
+        f.columns[j].blocks.push_back(b);
+        l.block<3, 3>(3 * i, 3 * j) = b;
+      }
+    }
+    const Eigen::MatrixXd a = l * l.transpose();
+    const Eigen::MatrixXd inv = a.ldlt().solve(Eigen::MatrixXd::Identity(3 * nb, 3 * nb));
+    const std::vector<Eigen::Matrix3d> diag = takahashi_diagonal_blocks(f);
+    ASSERT_EQ(diag.size(), static_cast<std::size_t>(nb));
+    for (int j = 0; j < nb; ++j) {
+      const Eigen::Matrix3d reference = inv.block<3, 3>(3 * j, 3 * j);
+      EXPECT_LT((diag[j] - reference).norm(), 1e-10 * reference.norm()) << j;
+    }
+  }
+}
+
+TEST(SparseCholesky, IndefiniteMatrixIsReportedWithItsColumn) {
+  SymmetricBlockMatrix m(2, {{0, 1}});
+  m.add_diagonal(0, Eigen::Matrix3d::Identity());
+  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+  d(1, 1) = -1.0;  // column 4 of the matrix
+  m.add_diagonal(1, d);
+  SparseCholesky solver;
+  ASSERT_TRUE(solver.analyze(m).ok());
+  const FactorReport report = solver.factorize(m);
+  EXPECT_EQ(report.status, FactorStatus::kNotPositiveDefinite);
+  EXPECT_FALSE(report.message.empty());
+  EXPECT_EQ(report.failed_column, 4);
+  Eigen::VectorXd x;
+  EXPECT_EQ(solver.solve(Eigen::VectorXd::Ones(6), &x).status, FactorStatus::kFailed);
+}
+
+TEST(SparseCholesky, FactorizeBeforeAnalyzeFails) {
+  SymmetricBlockMatrix m(1, {});
+  m.add_diagonal(0, Eigen::Matrix3d::Identity());
+  SparseCholesky solver;
+  EXPECT_EQ(solver.factorize(m).status, FactorStatus::kFailed);
+}
+
+}  // namespace
+}  // namespace umbra::optimization

@@ -1,0 +1,82 @@
+#include <gtest/gtest.h>
+
+#include "registration/correlative_matcher.hpp"
+#include "registration/likelihood_grid.hpp"
+#include "scan/preprocess.hpp"
+#include "support/synthetic_world.hpp"
+
+namespace umbra::registration {
+namespace {
+
+ScanPoints points_at(const umbra::testing::World& w, const Pose2& pose, double noise = 0.0, unsigned seed = 1) {
+  umbra::testing::LaserSpec spec;
+  spec.range_noise_m = noise;
+  return scan::preprocess(umbra::testing::make_scan(w, pose, spec, seed), SensorMounting{}, scan::PreprocessConfig{}).points;
+}
+
+TEST(LikelihoodGrid, PeaksAtPointsAndPyramidBoundsBlocks) {
+  const std::vector<Eigen::Vector2d> pts = {{1.0, 1.0}, {2.0, 0.5}};
+  const LikelihoodGrid g(pts, {0.0, 0.0}, {3.0, 2.0}, 0.1, 0.1, 4);
+  const Eigen::Vector2i c = g.cell({1.0, 1.0});
+  EXPECT_NEAR(g.at(0, c.x(), c.y()), 1.0, 1e-6);
+  EXPECT_NEAR(g.at(0, c.x() + 1, c.y()), std::exp(-0.5), 1e-6);  // one cell = one sigma away
+  EXPECT_FLOAT_EQ(g.at(0, -1, 0), 0.0f);
+  // Every level-l cell is the maximum of the 2^l x 2^l block of level 0 it starts.
+  for (int l = 1; l < g.levels(); ++l)
+    for (int y = 0; y < g.height(); y += 3)
+      for (int x = 0; x < g.width(); x += 3) {
+        float m = 0.0f;
+        for (int dy = 0; dy < (1 << l); ++dy)
+          for (int dx = 0; dx < (1 << l); ++dx) m = std::max(m, g.at(0, x + dx, y + dy));
+        EXPECT_FLOAT_EQ(g.at(l, x, y), m) << "level " << l << " at " << x << "," << y;
+      }
+}
+
+TEST(CorrelativeMatcher, FindsAPoseMetresAwayFromTheGuess) {
+  const auto world = umbra::testing::room_world();
+  const Pose2 truth(1.0, 0.5, 0.2);  // second scan in the first's frame
+  const ScanPoints ref = points_at(world, Pose2(), 0.01, 1);
+  const ScanPoints src = points_at(world, truth, 0.01, 2);
+  const Pose2 guess = truth * Pose2(-1.7, 1.2, deg_to_rad(6.0));  // 2 m and 6 degrees off
+  SearchWindow w;
+  w.translation_m = 3.0, w.rotation_rad = deg_to_rad(10.0);
+  const CorrelativeResult r = correlative_match(ref, src, guess, w, CorrelativeConfig{});
+  ASSERT_TRUE(r.found);
+  EXPECT_LT(translation_distance(r.pose, truth), 0.15);
+  EXPECT_LT(rad_to_deg(heading_distance(r.pose, truth)), 1.0);
+  EXPECT_GT(r.score, 0.7);
+  EXPECT_LT(r.guess_score, 0.3);
+}
+
+TEST(CorrelativeMatcher, BranchAndBoundEqualsExhaustiveSearch) {
+  const auto world = umbra::testing::room_world();
+  const Pose2 truth(0.4, -0.3, -0.1);
+  const ScanPoints ref = points_at(world, Pose2(), 0.02, 3);
+  const ScanPoints src = points_at(world, truth, 0.02, 4);
+  SearchWindow w;
+  w.translation_m = 0.8, w.rotation_rad = deg_to_rad(3.0);
+  CorrelativeConfig fast;
+  CorrelativeConfig flat = fast;
+  flat.levels = 1;  // no pyramid: every candidate scored at full resolution
+  const CorrelativeResult a = correlative_match(ref, src, truth * Pose2(0.3, 0.2, 0.02), w, fast);
+  const CorrelativeResult b = correlative_match(ref, src, truth * Pose2(0.3, 0.2, 0.02), w, flat);
+  ASSERT_TRUE(a.found && b.found);
+  EXPECT_NEAR(a.score, b.score, 1e-9);
+  EXPECT_LT(translation_distance(a.pose, b.pose), 1e-9);
+  EXPECT_LT(a.evaluated, b.evaluated / 5);  // and it prunes
+}
+
+TEST(CorrelativeMatcher, NoMatchInAnotherPlace) {
+  const auto world = umbra::testing::room_world();
+  umbra::testing::World other;
+  other.add_box(-30, -30, 30, 30);
+  other.circles.push_back({{5, 5}, 1.0});
+  const ScanPoints ref = points_at(world, Pose2());
+  const ScanPoints src = points_at(other, Pose2(2, 3, 0.5));
+  const CorrelativeResult r = correlative_match(ref, src, Pose2(), SearchWindow{}, CorrelativeConfig{});
+  EXPECT_FALSE(r.found);
+  EXPECT_FALSE(correlative_match(ScanPoints(), src, Pose2(), SearchWindow{}, CorrelativeConfig{}).found);
+}
+
+}  // namespace
+}  // namespace umbra::registration

@@ -1,0 +1,184 @@
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <random>
+
+#include "registration/icp.hpp"
+#include "registration/icp_steps.hpp"
+#include "scan/preprocess.hpp"
+#include "support/synthetic_world.hpp"
+
+namespace umbra::registration {
+namespace {
+
+using umbra::testing::LaserSpec;
+using umbra::testing::make_scan;
+
+ScanPoints points_at(const umbra::testing::World& w, const Pose2& pose, double noise_m = 0.0, unsigned seed = 1) {
+  LaserSpec spec;
+  spec.range_noise_m = noise_m;
+  return scan::preprocess(make_scan(w, pose, spec, seed), SensorMounting{}, scan::PreprocessConfig{}).points;
+}
+
+struct Case {
+  IcpMetric metric;
+  Pose2 motion;  // pose of the second scan in the first scan's frame
+  double tol_m;  // point-to-point is biased by the two scans sampling different points
+  double tol_deg;
+};
+
+class IcpRecoversKnownMotion : public ::testing::TestWithParam<Case> {};
+
+TEST_P(IcpRecoversKnownMotion, NoiseFree) {
+  const auto world = umbra::testing::room_world();
+  const Pose2 a(0.5, 0.2, 0.1);
+  const Pose2 b = a * GetParam().motion;
+  const ReferenceScan ref(points_at(world, a));
+  const ScanPoints src = points_at(world, b);
+  IcpConfig config;
+  config.metric = GetParam().metric;
+  config.convergence_translation_m = 1e-7, config.convergence_rotation_rad = 1e-8;
+  config.max_iterations = 100;
+  IcpPrior prior;
+  prior.guess = GetParam().motion * Pose2(0.15, -0.1, 0.03);  // odometry off by 18 cm and 1.7 degrees
+  prior.sigma_translation_m = 0.2, prior.sigma_rotation_rad = 0.05;
+  const IcpResult r = align(ref, src, prior, config);
+  EXPECT_TRUE(r.converged);
+  EXPECT_LT(translation_distance(r.pose, GetParam().motion), GetParam().tol_m);
+  EXPECT_LT(rad_to_deg(heading_distance(r.pose, GetParam().motion)), GetParam().tol_deg);
+  EXPECT_GT(r.correspondences, 200);
+  EXPECT_FALSE(r.degenerate);
+}
+
+INSTANTIATE_TEST_SUITE_P(Metrics, IcpRecoversKnownMotion,
+                         ::testing::Values(Case{IcpMetric::kPointToLine, Pose2(1.0, 0.3, 0.15), 2e-3, 0.02},
+                                           Case{IcpMetric::kPointToPoint, Pose2(1.0, 0.3, 0.15), 0.01, 0.3},
+                                           Case{IcpMetric::kPointToLine, Pose2(-0.6, 0.8, -0.4), 2e-3, 0.02},
+                                           Case{IcpMetric::kPointToPoint, Pose2(0.2, -0.5, 0.25), 0.05, 0.6}));
+
+TEST(Icp, NoisyScansStayWithinTheirCovariance) {
+  const auto world = umbra::testing::room_world();
+  const Pose2 motion(0.8, -0.2, 0.12);
+  int inside = 0;
+  const int trials = 30;
+  for (int t = 0; t < trials; ++t) {
+    const ReferenceScan ref(points_at(world, Pose2(), 0.01, 100 + t));
+    const ScanPoints src = points_at(world, motion, 0.01, 200 + t);
+    IcpPrior prior;
+    prior.guess = motion * Pose2(0.1, 0.1, -0.02);
+    const IcpResult r = align(ref, src, prior, IcpConfig{});
+    ASSERT_TRUE(r.trusted) << "trial " << t << " failures " << r.trust_failures;
+    EXPECT_LT(translation_distance(r.pose, motion), 0.02);
+    EXPECT_LT(heading_distance(r.pose, motion), deg_to_rad(0.3));
+    const Eigen::Vector3d e(r.pose.x - motion.x, r.pose.y - motion.y, angle_diff(r.pose.heading, motion.heading));
+    if (e.dot(r.covariance.ldlt().solve(e)) < 11.34) ++inside;  // chi2(3) 99 %
+  }
+  EXPECT_GE(inside, trials * 8 / 10);  // the covariance is not wildly overconfident
+}
+
+TEST(Icp, CorridorReportsItselfUnconstrainedAlongTheAxis) {
+  const auto world = umbra::testing::corridor_world();
+  const Pose2 motion(1.0, 0.1, 0.02);
+  const ReferenceScan ref(points_at(world, Pose2(), 0.005, 1));
+  const ScanPoints src = points_at(world, motion, 0.005, 2);
+  IcpPrior prior;
+  prior.guess = Pose2(0.7, 0.0, 0.0);
+  const IcpResult r = align(ref, src, prior, IcpConfig{});
+  EXPECT_TRUE(r.degenerate);
+  // Weakest direction is translation along x.
+  EXPECT_GT(std::abs(r.degenerate_direction.x()), 0.95);
+  EXPECT_GT(r.covariance(0, 0), 100.0);  // sigma along the axis >= 10 m
+  // Across it, given the along-axis position, it is well constrained: the conditional
+  // variance 1 / (C^-1)_yy (the information the match carries about y) is small.
+  const Eigen::Matrix3d info = r.covariance.ldlt().solve(Eigen::Matrix3d::Identity());
+  EXPECT_LT(1.0 / info(1, 1), 1e-3);
+  EXPECT_LT(1.0 / info(2, 2), 1e-4);
+  EXPECT_LT(std::abs(r.pose.y - motion.y), 0.02);
+  EXPECT_LT(heading_distance(r.pose, motion), deg_to_rad(0.5));
+  EXPECT_LT(std::abs(r.pose.x - prior.guess.x), 0.3);  // no free slide along the axis
+}
+
+TEST(Icp, TrustTests) {
+  const auto world = umbra::testing::room_world();
+  const Pose2 motion(0.5, 0.0, 0.05);
+  const ReferenceScan ref(points_at(world, Pose2()));
+  ScanPoints src = points_at(world, motion);
+  IcpPrior prior;
+  prior.guess = motion;
+  IcpConfig config;
+  EXPECT_TRUE(align(ref, src, prior, config).trusted);
+
+  // 1. Too few correspondences: a 20-point source.
+  ScanPoints few;
+  few.points.assign(src.points.begin(), src.points.begin() + 20);
+  few.normals.assign(src.normals.begin(), src.normals.begin() + 20);
+  IcpResult r = align(ref, few, prior, config);
+  EXPECT_FALSE(r.trusted);
+  EXPECT_TRUE(r.trust_failures & kTooFewCorrespondences);
+
+  // 2. More iterations than allowed.
+  IcpConfig one = config;
+  one.max_iterations = 1;
+  prior.guess = motion * Pose2(0.2, 0.1, 0.03);
+  r = align(ref, src, prior, one);
+  EXPECT_TRUE(r.trust_failures & kTooManyIterations);
+
+  // 3. Displacement outside the predicted uncertainty: odometry says 0.4 m off, sigma 2 cm.
+  prior.guess = motion * Pose2(0.4, 0.0, 0.0);
+  prior.sigma_translation_m = 0.3;  // wide gate so ICP finds the true pose ...
+  IcpResult wide = align(ref, src, prior, config);
+  EXPECT_LT(translation_distance(wide.pose, motion), 0.01);
+  prior.sigma_translation_m = 0.02;  // ... but the prediction claimed 2 cm
+  prior.sigma_rotation_rad = 0.002;
+  config.min_gate_m = 1.0;
+  r = align(ref, src, prior, config);
+  EXPECT_TRUE(r.trust_failures & kOutsidePrediction);
+
+  // Empty inputs are untrusted, not a crash.
+  EXPECT_FALSE(align(ReferenceScan(), src, prior, config).trusted);
+  EXPECT_FALSE(align(ref, ScanPoints(), prior, config).trusted);
+}
+
+TEST(Icp, MEstimatorWeightsByHand) {
+  EXPECT_DOUBLE_EQ(m_estimator_weight(0.5, 1.0, 0.5), 1.0);
+  EXPECT_DOUBLE_EQ(m_estimator_weight(1.5, 1.0, 0.5), 1.0);
+  EXPECT_DOUBLE_EQ(m_estimator_weight(2.0, 1.0, 0.5), 0.75);
+  EXPECT_DOUBLE_EQ(m_estimator_weight(2.5, 1.0, 0.5), 0.6);
+  EXPECT_DOUBLE_EQ(m_estimator_weight(2.6, 1.0, 0.5), 0.0);
+}
+
+TEST(Icp, PointToLineJacobianMatchesNumericalDerivative) {
+  const auto world = umbra::testing::room_world();
+  const ReferenceScan ref(points_at(world, Pose2()));
+  const ScanPoints src = points_at(world, Pose2(0.3, 0.1, 0.05));
+  const Pose2 pose(0.28, 0.12, 0.06);
+  std::vector<Correspondence> pairs;
+  IcpPrior prior;
+  prior.guess = pose;
+  find_correspondences(ref, src, pose, prior, IcpConfig{}, &pairs);
+  ASSERT_GT(pairs.size(), 50u);
+  for (auto& p : pairs) p.weight = 1.0;
+  // Gradient of 0.5 * sum e^2 must equal g = sum J e (fixed correspondences).
+  auto cost = [&](const Eigen::Vector3d& x) {
+    double c = 0;
+    const Pose2 t(x.x(), x.y(), x.z());
+    for (const auto& p : pairs) {
+      const Eigen::Vector2d& n = ref.scan().normals[static_cast<std::size_t>(p.reference)];
+      const double e = n.dot(t.transform(src.points[static_cast<std::size_t>(p.source)]) -
+                             ref.scan().points[static_cast<std::size_t>(p.reference)]);
+      c += 0.5 * e * e;
+    }
+    return c;
+  };
+  const Information info = accumulate(ref, src, pairs, pose, IcpMetric::kPointToLine);
+  const Eigen::Vector3d x0 = pose.vector();
+  for (int k = 0; k < 3; ++k) {
+    Eigen::Vector3d h = Eigen::Vector3d::Zero();
+    h(k) = 1e-6;
+    const double numeric = (cost(x0 + h) - cost(x0 - h)) / 2e-6;
+    EXPECT_NEAR(numeric, info.g(k), 1e-6 * std::max(1.0, std::abs(numeric)));
+  }
+}
+
+}  // namespace
+}  // namespace umbra::registration

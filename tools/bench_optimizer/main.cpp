@@ -1,0 +1,258 @@
+// bench_optimizer: times the Lu-Milios map optimisation of Yang et al. 2011, section 3.4
+// (linearised constraints, V = (G^T C^-1 G)^-1 G^T C^-1 D solved with CHOLMOD, repeated)
+// on a seeded synthetic lawnmower drive: odometry-like constraints to the next few frames,
+// loop closures between neighbouring lanes (a share of them gross outliers), and GPS pose
+// priors at the entry and exit poses X_0, X_n.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "app/options.hpp"
+#include "app/run_main.hpp"
+#include "optimization/lu_milios.hpp"
+
+namespace {
+
+using umbra::Pose2;
+namespace opt = umbra::optimization;
+
+struct BenchConfig {
+  int nodes = 1000;
+  int constraints = 10000;
+  int repeats = 5;
+  int seed = 1;
+  int odometry_span = 4;  ///< constraints i -> i+1 .. i+span
+  double lane_length_m = 100.0;
+  double lane_spacing_m = 3.0;
+  double loop_radius_m = 5.0;
+  double outlier_fraction = 0.01;  ///< of the loop closures
+  double cauchy_scale = 3.0;       ///< on loop closures; 0 = no kernel
+  opt::OptimizerConfig optimizer;
+};
+
+std::vector<Pose2> lawnmower(const BenchConfig& b) {
+  const int per_lane = std::max(2, static_cast<int>(b.lane_length_m));  // one frame per metre
+  std::vector<Eigen::Vector2d> points;
+  for (int k = 0; k < b.nodes; ++k) {
+    const int lane = k / per_lane, along = k % per_lane;
+    const double s = lane % 2 == 0 ? along : per_lane - 1 - along;
+    points.emplace_back(s, lane * b.lane_spacing_m + 0.3 * std::sin(0.2 * s + lane));
+  }
+  std::vector<Pose2> poses;
+  for (int k = 0; k < b.nodes; ++k) {
+    const Eigen::Vector2d d = points[std::min(k + 1, b.nodes - 1)] - points[std::max(k - 1, 0)];
+    poses.emplace_back(points[k].x(), points[k].y(), std::atan2(d.y(), d.x()));
+  }
+  return poses;
+}
+
+Pose2 noisy(const Pose2& z, double sigma_m, double sigma_rad, std::mt19937* rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  return {z.x + sigma_m * n(*rng), z.y + sigma_m * n(*rng), umbra::wrap_angle(z.heading + sigma_rad * n(*rng))};
+}
+
+Eigen::Matrix3d covariance(double sigma_m, double sigma_rad) {
+  return Eigen::Vector3d(sigma_m * sigma_m, sigma_m * sigma_m, sigma_rad * sigma_rad).asDiagonal();
+}
+
+void add_odometry(const BenchConfig& b, const std::vector<Pose2>& truth, opt::PoseGraph* g, std::mt19937* rng) {
+  for (int i = 0; i < b.nodes; ++i) {
+    for (int d = 1; d <= b.odometry_span && i + d < b.nodes; ++d) {
+      const double sm = 0.02 * std::sqrt(d), sr = 0.002 * std::sqrt(d);
+      g->add_relative(i, i + d, noisy(truth[i].between(truth[i + d]), sm, sr, rng), covariance(sm, sr));
+    }
+  }
+}
+
+/// Appends loop closures; returns the indices (in g->relative) of the gross outliers.
+std::vector<int> add_loop_closures(const BenchConfig& b, const std::vector<Pose2>& truth, opt::PoseGraph* g,
+                                   std::mt19937* rng) {
+  std::vector<std::pair<int, int>> candidates;
+  for (int i = 0; i < b.nodes; ++i)
+    for (int j = i + b.odometry_span + 1; j < b.nodes; ++j)
+      if (umbra::translation_distance(truth[i], truth[j]) < b.loop_radius_m) candidates.emplace_back(i, j);
+  std::shuffle(candidates.begin(), candidates.end(), *rng);
+  const auto wanted = static_cast<std::size_t>(std::max(0, b.constraints - static_cast<int>(g->relative.size())));
+  candidates.resize(std::min(candidates.size(), wanted));
+  const opt::RobustKernel kernel =
+      b.cauchy_scale > 0 ? opt::RobustKernel::cauchy(b.cauchy_scale) : opt::RobustKernel::none();
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<int> outliers;
+  for (const auto& [i, j] : candidates) {
+    Pose2 z = noisy(truth[i].between(truth[j]), 0.03, 0.003, rng);
+    const bool outlier = u(*rng) < b.outlier_fraction;
+    if (outlier) z = z * Pose2(2.0 + 3.0 * u(*rng), 1.0 - 2.0 * u(*rng), 0.2);
+    const int k = g->add_relative(i, j, z, covariance(0.03, 0.003), kernel);
+    if (outlier) outliers.push_back(k);
+  }
+  return outliers;
+}
+
+/// The same graph without the outliers and without any robust kernel.
+opt::PoseGraph without_outliers(const opt::PoseGraph& g, const std::vector<int>& outliers) {
+  opt::PoseGraph clean = g;
+  clean.relative.clear();
+  for (std::size_t k = 0; k < g.relative.size(); ++k) {
+    if (std::find(outliers.begin(), outliers.end(), static_cast<int>(k)) != outliers.end()) continue;
+    clean.relative.push_back(g.relative[k]);
+    clean.relative.back().kernel = opt::RobustKernel::none();
+  }
+  return clean;
+}
+
+opt::PoseGraph build_graph(const BenchConfig& b, std::vector<Pose2>* truth, std::vector<int>* outliers) {
+  std::mt19937 rng(static_cast<unsigned>(b.seed));
+  *truth = lawnmower(b);
+  opt::PoseGraph g;
+  g.initial_poses.push_back(truth->front());
+  add_odometry(b, *truth, &g, &rng);
+  // Dead reckoning along the i -> i+1 constraints (the first of each node's group).
+  for (const auto& c : g.relative)
+    if (c.to == c.from + 1) g.initial_poses.push_back(g.initial_poses.back() * c.measurement);
+  *outliers = add_loop_closures(b, *truth, &g, &rng);
+  g.add_prior(0, noisy(truth->front(), 0.05, 0.01, &rng), covariance(0.05, 0.01));
+  g.add_prior(b.nodes - 1, noisy(truth->back(), 0.05, 0.01, &rng), covariance(0.05, 0.01));
+  return g;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+double rms_error_m(const std::vector<Pose2>& a, const std::vector<Pose2>& b) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) sum += std::pow(umbra::translation_distance(a[i], b[i]), 2);
+  return std::sqrt(sum / static_cast<double>(a.size()));
+}
+
+opt::CholeskyMethod parse_method(const std::string& text) {
+  if (text == "auto") return opt::CholeskyMethod::kAuto;
+  if (text == "simplicial") return opt::CholeskyMethod::kSimplicial;
+  if (text == "supernodal") return opt::CholeskyMethod::kSupernodal;
+  throw umbra::app::UsageError("option --cholesky: expected auto, simplicial or supernodal, got '" + text + "'");
+}
+
+opt::CholeskyOrdering parse_ordering(const std::string& text) {
+  if (text == "auto") return opt::CholeskyOrdering::kAuto;
+  if (text == "amd") return opt::CholeskyOrdering::kAmd;
+  if (text == "metis") return opt::CholeskyOrdering::kMetis;
+  if (text == "nesdis") return opt::CholeskyOrdering::kNesdis;
+  throw umbra::app::UsageError("option --ordering: expected auto, amd, metis or nesdis, got '" + text + "'");
+}
+
+opt::MarginalMethod parse_marginals(const std::string& text) {
+  if (text == "takahashi") return opt::MarginalMethod::kTakahashi;
+  if (text == "solves") return opt::MarginalMethod::kSparseSolves;
+  throw umbra::app::UsageError("option --marginals: expected takahashi or solves, got '" + text + "'");
+}
+
+BenchConfig parse(int argc, char** argv, bool* help) {
+  BenchConfig b;
+  std::string nodes, constraints, repeats, seed, outliers, cauchy, method = "simplicial", ordering = "auto",
+                                                                   marginals = "takahashi";
+  bool no_covariances = false;
+  umbra::app::Options o("bench_optimizer", "[OPTIONS]",
+                        "Times the Lu-Milios pose optimisation (CHOLMOD) on a seeded synthetic drive and prints\n"
+                        "the median wall time per round and for the covariances, and the peak RSS.");
+  o.value("nodes", "N", "poses in the drive (default 1000)", &nodes);
+  o.value("constraints", "M", "relative constraints in all, odometry plus loop closures (default 10000)", &constraints);
+  o.value("repeats", "K", "optimisations timed (default 5)", &repeats);
+  o.value("seed", "S", "random seed of the drive and its noise (default 1)", &seed);
+  o.value("outlier-fraction", "F", "share of loop closures that are gross outliers (default 0.01)", &outliers);
+  o.value("cauchy-scale", "K", "Cauchy kernel scale on loop closures, 0 for none (default 3)", &cauchy);
+  o.value("cholesky", "KIND", "auto, simplicial or supernodal (default simplicial)", &method);
+  o.value("ordering", "KIND", "fill-reducing ordering: auto, amd, metis or nesdis (default auto)", &ordering);
+  o.value("marginals", "KIND", "covariances by takahashi (recurrence on L) or solves (sparse CHOLMOD solves)",
+          &marginals);
+  o.flag("no-covariances", "skip the marginal covariances", &no_covariances);
+  *help = !o.parse(argc, argv);
+  if (!nodes.empty()) b.nodes = umbra::app::parse_int("nodes", nodes);
+  if (!constraints.empty()) b.constraints = umbra::app::parse_int("constraints", constraints);
+  if (!repeats.empty()) b.repeats = umbra::app::parse_int("repeats", repeats);
+  if (!seed.empty()) b.seed = umbra::app::parse_int("seed", seed);
+  if (!outliers.empty()) b.outlier_fraction = umbra::app::parse_number("outlier-fraction", outliers);
+  if (!cauchy.empty()) b.cauchy_scale = umbra::app::parse_number("cauchy-scale", cauchy);
+  if (b.nodes < 2 || b.repeats < 1 || b.constraints < 0)
+    throw umbra::app::UsageError("--nodes must be >= 2, --repeats >= 1, --constraints >= 0");
+  b.optimizer.cholesky = parse_method(method);
+  b.optimizer.ordering = parse_ordering(ordering);
+  b.optimizer.covariance_method = parse_marginals(marginals);
+  b.optimizer.compute_covariances = !no_covariances;
+  return b;
+}
+
+double cpu_time_s() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+long peak_rss_kib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;  // KiB on Linux
+}
+
+int run(int argc, char** argv) {
+  bool help = false;
+  const BenchConfig b = parse(argc, argv, &help);
+  if (help) return 0;
+  std::vector<Pose2> truth;
+  std::vector<int> outliers;
+  const opt::PoseGraph graph = build_graph(b, &truth, &outliers);
+  std::vector<double> round_s, solve_s, cov_s, analyze_s, call_s, cpu_s;
+  opt::OptimizationResult last;
+  for (int k = 0; k < b.repeats; ++k) {
+    const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = cpu_time_s();
+    last = opt::optimize(graph, b.optimizer);
+    call_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    cpu_s.push_back(cpu_time_s() - cpu_start);
+    if (!last.ok()) throw std::runtime_error(std::string("optimisation failed: ") + last.message);
+    double total = 0.0;
+    for (const auto& s : last.round_stats) round_s.push_back(s.time_s), total += s.time_s;
+    solve_s.push_back(total);
+    cov_s.push_back(last.covariance_time_s);
+    analyze_s.push_back(last.solver.analyze_time_s);
+  }
+  std::cout << std::setprecision(4) << "graph: " << graph.num_nodes() << " nodes, " << graph.relative.size()
+            << " relative constraints, " << graph.priors.size() << " pose priors\n"
+            << "solver: " << (last.solver.supernodal ? "supernodal" : "simplicial") << ", dimension "
+            << last.solver.dimension << ", nnz(A upper) " << last.solver.matrix_nonzeros << ", nnz(L) "
+            << last.solver.factor_nonzeros << ", flops per factorisation " << last.solver.factor_flops << "\n"
+            << "rounds: " << last.rounds << (last.converged ? " (converged)" : " (not converged)") << ", chi2 "
+            << last.round_stats.front().chi2_before << " -> " << last.round_stats.back().chi2_after << "\n"
+            << "rms position error vs truth: initial " << rms_error_m(graph.initial_poses, truth) << " m, final "
+            << rms_error_m(last.poses, truth) << " m\n"
+            << "rms position difference to the solution without the " << outliers.size() << " outliers (no kernel): "
+            << rms_error_m(last.poses, opt::optimize(without_outliers(graph, outliers)).poses) << " m\n"
+            << "median over " << b.repeats << " runs: analyse " << median(analyze_s) * 1e3 << " ms, round "
+            << median(round_s) * 1e3 << " ms, all rounds " << median(solve_s) * 1e3 << " ms, covariances "
+            << median(cov_s) * 1e3 << " ms, whole optimize() call " << median(call_s) * 1e3 << " ms (CPU time "
+            << median(cpu_s) * 1e3 << " ms)\n"
+            << "peak RSS: " << peak_rss_kib() / 1024.0 << " MiB\n"
+            << "last run, per round: chi2 before -> after, robust cost after, max update m / rad, ms\n";
+  for (std::size_t k = 0; k < last.round_stats.size(); ++k) {
+    const opt::RoundStats& s = last.round_stats[k];
+    std::cout << "  " << k + 1 << ": " << s.chi2_before << " -> " << s.chi2_after << ", " << s.robust_cost_after << ", "
+              << s.max_update_translation_m << " / " << s.max_update_heading_rad << ", " << s.time_s * 1e3 << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return umbra::app::run_main("bench_optimizer", [&] { return run(argc, argv); });
+}

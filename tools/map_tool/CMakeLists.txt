@@ -1,0 +1,5 @@
+# umbra-map: inspect, validate, export and draw map files (maps/README.md).
+# PCL headers stay in export_pcd.cpp (slow to compile).
+umbra_add_program(umbra-map
+  SOURCES main.cpp map_summary.cpp info.cpp export_poses.cpp export_pcd.cpp render.cpp
+  DEPS umbra_io umbra_app umbra_geo umbra_viz umbra::pcl_io)

@@ -1,0 +1,98 @@
+// simulate: writes a mapping drive and a localization drive of a simulated world
+// (Yang et al. 2011, section 5.1) in the layout of ../shared/datasets. See --help.
+#include <charconv>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "app/options.hpp"
+#include "app/run_main.hpp"
+#include "io/carmen_writer.hpp"
+#include "io/error.hpp"
+#include "io/pose_file.hpp"
+#include "io/world_file.hpp"
+#include "sim/drive.hpp"
+
+namespace {
+
+using namespace umbra;
+
+struct Arguments {
+  std::string world, out, seed = "1";
+};
+
+app::Options make_options(Arguments* a) {
+  app::Options o("simulate", "--world FILE --out DIR [--seed N]",
+                 "Simulates the world file's mapping drive and localization drive and writes them like\n"
+                 "the benchmark drives: DIR/NAME-map.log.gz and DIR/NAME-loc.log.gz (gzip CARMEN:\n"
+                 "PARAM, ODOM, ROBOTLASER1, NMEAGGA), DIR/NAME-map.gt.tum and DIR/NAME-loc.gt.tum\n"
+                 "(ground truth at every scan, robot frame, metres east/north of the origin) and\n"
+                 "DIR/NAME.origin. NAME is the world's name. The same seed gives the same files.");
+  o.value("world", "FILE", "world file (YAML; see config/worlds/street.yaml)", &a->world, true);
+  o.value("out", "DIR", "output folder, created if missing; existing files are overwritten", &a->out, true);
+  o.value("seed", "N", "seed of every noise source, a non-negative integer (default 1)", &a->seed);
+  o.epilog("Example:\n  simulate --world config/worlds/street.yaml --out /tmp/street --seed 7");
+  return o;
+}
+
+std::uint64_t parse_seed(const std::string& text) {
+  std::uint64_t v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size())
+    throw app::UsageError("option --seed: expected a non-negative integer, got '" + text + "'");
+  return v;
+}
+
+void make_folder(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) throw FileError(dir, 0, "", "cannot create the output folder");
+}
+
+std::string header(const sim::SimulationSpec& spec, const sim::DriveScenario& d, const std::string& world_path,
+                   std::uint64_t seed) {
+  return "CARMEN log written by umbra simulate. " + spec.world.name + " " + d.name + " drive, world " + world_path +
+         ", seed " + std::to_string(seed) + "\nmessage formats: PARAM ODOM ROBOTLASER1 NMEAGGA";
+}
+
+void report(const std::string& log, const std::string& gt, const sim::DriveStats& s) {
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "  %s\n  %s\n    %zu scans, path %.1f m, %.1f s; GPS %zu fixes: %zu good, %zu blocked;\n"
+                "    beams: %.1f%% walls/trunks, %.1f%% foliage, %.1f%% no return; dead reckoning off by %.2f m at the end\n",
+                log.c_str(), gt.c_str(), s.scans, s.path_length_m, s.duration_s, s.gps_fixes, s.gps_good, s.gps_blocked,
+                100.0 * static_cast<double>(s.beams.surface_returns) / static_cast<double>(s.beams.beams),
+                100.0 * static_cast<double>(s.beams.foliage_returns) / static_cast<double>(s.beams.beams),
+                100.0 * static_cast<double>(s.beams.no_returns) / static_cast<double>(s.beams.beams),
+                s.dead_reckoning_end_error_m);
+  std::cerr << line;
+}
+
+int run(int argc, char** argv) {
+  Arguments a;
+  app::Options options = make_options(&a);
+  if (!options.parse(argc, argv)) return 0;
+  const std::uint64_t seed = parse_seed(a.seed);
+  const sim::SimulationSpec spec = io::read_world_file(a.world);
+  make_folder(a.out);
+  const std::string base = (std::filesystem::path(a.out) / spec.world.name).string();
+  std::cerr << "simulate: world " << spec.world.name << " (" << a.world << "), seed " << seed << "\n";
+  for (const sim::DriveScenario* d : {&spec.map_drive, &spec.loc_drive}) {
+    const sim::SimulatedDrive drive = sim::simulate_drive(spec.world, *d, seed);
+    const std::string log = base + "-" + d->name + ".log.gz", gt = base + "-" + d->name + ".gt.tum";
+    io::write_drive(log, drive.drive, header(spec, *d, a.world, seed), d->gps.minute_decimals);
+    io::write_tum(gt, drive.ground_truth);
+    report(log, gt, drive.stats);
+  }
+  io::write_origin(base + ".origin", spec.world.origin);
+  std::cerr << "  " << base << ".origin\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return umbra::app::run_main("simulate", [&] { return run(argc, argv); });
+}
