@@ -39,7 +39,8 @@ std::string format_summary(const CollectedDrive& d, const mapping::MappingResult
            "dropped as outliers after the solve\n",
            r->sequential.kept, r->sequential.tried, r->loops.kept, r->loops.tried, r->dense.kept, r->dense.tried,
            r->outliers_dropped);
-  s += fmt("  loop seeds %zu correlative searches, %zu found a match\n", r->correlative_searches, r->correlative_found);
+  s += fmt("  loop seeds %zu correlative searches, %zu found a match; %zu large closures never confirmed\n",
+           r->correlative_searches, r->correlative_found, r->loops_unconfirmed);
   s += fmt("  anchors    %zu GPS fixes used (%zu not near a frame), %zu pose priors, %zu GPS relative constraints\n",
            r->gps.fixes_used, r->gps.fixes_unmatched, r->gps.pose_priors, r->gps.relative);
   s += fmt("  weights    registration covariances x%.3g, odometry covariances x%.3g (after calibration)\n",

@@ -112,6 +112,8 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
   p.add(k + "calibration_rounds", &c.calibration_rounds, {0, 20}, "count", "variance component rounds at most");
   p.add(k + "sequential.neighbours", &c.sequential.neighbours, {1, 100}, "frames",
         "register each frame with this many predecessors");
+  p.add(k + "sequential.submap_frames", &c.sequential.submap_frames, {1, 100}, "frames",
+        "the link to the previous frame registers against a local map of this many frames (1: pairwise)");
   p.add(k + "sequential.min_inlier_ratio", &c.sequential.min_inlier_ratio, {0.0, 1.0}, "",
         "sequential matches explaining less of the scan are not used");
   auto& l = c.loops;
@@ -140,6 +142,13 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
         "ICP prediction sigma after the correlative search");
   p.add(k + "loops.refine_sigma_rotation_deg", &l.refine_sigma_rotation_deg, {0.001, 180.0}, "deg", "and its rotation sigma");
   config::bind(p, k + "loops.correlative", l.correlative);
+  p.add(k + "loops.group_above_correction_m", &l.group_above_correction_m, {0.0, 1000.0}, "m",
+        "closures correcting the estimate by more than this wait for agreeing closures of other frames");
+  p.add(k + "loops.group_size", &l.group_size, {1, 100}, "closures", "agreeing closures needed");
+  p.add(k + "loops.group_window_frames", &l.group_window_frames, {1, 100000}, "frames",
+        "pending closures older than this are dropped");
+  p.add(k + "loops.group_tolerance_m", &l.group_tolerance_m, {0.0, 100.0}, "m", "corrections agree within this ...");
+  p.add(k + "loops.group_tolerance_deg", &l.group_tolerance_deg, {0.0, 180.0}, "deg", "... and this");
   auto& d = c.dense;
   p.add(k + "dense.enabled", &d.enabled, "register every remaining overlapping pair before the final solve");
   p.add(k + "dense.radius_m", &d.radius_m, {0.0, 1000.0}, "m", "pairs of frames closer than this ...");

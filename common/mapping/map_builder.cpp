@@ -21,6 +21,13 @@ struct Link {
   NetworkEdge::Kind kind = NetworkEdge::Kind::kSequential;
 };
 
+// A verified loop match waiting for others to confirm its correction: applying
+// `correction` on the left to the estimate of frame `to` gives the pose the match implies.
+struct PendingClosure {
+  Link link;
+  Pose2 correction;
+};
+
 Eigen::Vector2d scan_centre(const ScanPoints& s) {
   Eigen::Vector2d c = Eigen::Vector2d::Zero();
   for (const auto& p : s.points) c += p;
@@ -38,12 +45,19 @@ class Builder {
  private:
   void initialise();
   void add_sequential(int k);
+  registration::ReferenceScan local_submap(int last, int frames) const;
   bool close_loops(int k);
   void dense_pass();
   void calibrate();
   std::size_t drop_outliers(const std::vector<double>& mahalanobis);
-  optimization::OptimizationResult solve(int node_limit, bool final);
+  /// kIncremental: while closing loops (few rounds, GPS seen so far); kRobust: the whole
+  /// network with robust kernels; kFinal: inliers by least squares, with covariances.
+  enum class Solve { kIncremental, kRobust, kFinal };
+  optimization::OptimizationResult solve(int node_limit, Solve mode);
   bool try_link(int i, int k, const registration::IcpPrior& prior, NetworkEdge::Kind kind, double min_inlier);
+  bool confirm_pending(int k);
+  bool try_link(const registration::ReferenceScan& reference, int i, int k, const registration::IcpPrior& prior,
+                NetworkEdge::Kind kind, double min_inlier);
   void report(const std::string& stage, std::size_t done, std::size_t total) const {
     if (progress_) progress_(stage, done, total);
   }
@@ -60,6 +74,7 @@ class Builder {
   std::vector<Eigen::Vector2d> centres_;
   std::vector<Pose2> poses_;
   std::vector<Link> links_;
+  std::vector<PendingClosure> pending_;
   std::set<std::pair<int, int>> linked_;
   double travel_since_closure_m_ = 0.0;
   std::vector<double> travel_at_;  // path length from the first frame to each frame
@@ -91,13 +106,33 @@ void Builder::initialise() {
 
 bool Builder::try_link(int i, int k, const registration::IcpPrior& prior, NetworkEdge::Kind kind,
                        double min_inlier) {
+  return try_link(refs_[static_cast<std::size_t>(i)], i, k, prior, kind, min_inlier);
+}
+
+bool Builder::try_link(const registration::ReferenceScan& reference, int i, int k,
+                       const registration::IcpPrior& prior, NetworkEdge::Kind kind, double min_inlier) {
   const registration::IcpResult r =
-      registration::align(refs_[static_cast<std::size_t>(i)], frames_[static_cast<std::size_t>(k)].scan, prior,
-                          config_.icp);
+      registration::align(reference, frames_[static_cast<std::size_t>(k)].scan, prior, config_.icp);
   if (!r.trusted || r.inlier_ratio < min_inlier) return false;
   links_.push_back({i, k, r.pose, config_.icp_covariance_scale * r.covariance, kind});
   linked_.insert({i, k});
   return true;
+}
+
+// The scans of frames [last - frames + 1, last] in the coordinates of `last`, placed by
+// the current estimate.
+registration::ReferenceScan Builder::local_submap(int last, int frames) const {
+  ScanPoints merged;
+  const Pose2 inv = poses_[static_cast<std::size_t>(last)].inverse();
+  for (int j = std::max(0, last - frames + 1); j <= last; ++j) {
+    const Pose2 rel = inv * poses_[static_cast<std::size_t>(j)];
+    const ScanPoints& s = frames_[static_cast<std::size_t>(j)].scan;
+    for (std::size_t p = 0; p < s.size(); ++p) {
+      merged.points.push_back(rel.transform(s.points[p]));
+      merged.normals.push_back(rel.rotate(s.normals[p]));
+    }
+  }
+  return registration::ReferenceScan(std::move(merged));
 }
 
 void Builder::add_sequential(int k) {
@@ -108,7 +143,11 @@ void Builder::add_sequential(int k) {
     const auto& fj = frames_[static_cast<std::size_t>(j)];
     const registration::IcpPrior prior = odometry_prior(fj.odometry, fk.odometry, config_.odometry_noise);
     ++result_.sequential.tried;
-    if (try_link(j, k, prior, NetworkEdge::Kind::kSequential, config_.sequential.min_inlier_ratio)) {
+    const bool submap = j == k - 1 && config_.sequential.submap_frames > 1;
+    const bool linked = submap ? try_link(local_submap(j, config_.sequential.submap_frames), j, k, prior,
+                                          NetworkEdge::Kind::kSequential, config_.sequential.min_inlier_ratio)
+                               : try_link(j, k, prior, NetworkEdge::Kind::kSequential, config_.sequential.min_inlier_ratio);
+    if (linked) {
       ++result_.sequential.kept;
       if (j == k - 1) have_previous = true, previous_step = links_.back().measurement;
     }
@@ -150,7 +189,6 @@ bool Builder::close_loops(int k) {
     prior.sigma_rotation_rad = deg_to_rad(
         std::min(lc.max_sigma_rotation_deg, lc.base_sigma_rotation_deg + lc.sigma_rotation_deg_per_m * drift));
     ++result_.loops.tried;
-    const Pose2 predicted = prior.guess;
     if (prior.sigma_translation_m > lc.correlative_above_sigma_m) {
       registration::SearchWindow window;
       window.translation_m = 3.0 * prior.sigma_translation_m;
@@ -166,14 +204,61 @@ bool Builder::close_loops(int k) {
       prior.sigma_rotation_rad = deg_to_rad(lc.refine_sigma_rotation_deg);
     }
     if (!try_link(i, k, prior, NetworkEdge::Kind::kLoop, lc.min_inlier_ratio)) continue;
-    ++result_.loops.kept;
-    const Pose2 correction = predicted.between(links_.back().measurement);
-    if (std::hypot(correction.x, correction.y) > lc.reoptimise_correction_m) moved = true;
+    const Link link = links_.back();
+    const Pose2 implied = poses_[static_cast<std::size_t>(i)] * link.measurement;
+    const Pose2 correction = implied * poses_[static_cast<std::size_t>(k)].inverse();
+    const double shift = translation_distance(implied, poses_[static_cast<std::size_t>(k)]);
+    if (shift <= lc.group_above_correction_m) {
+      ++result_.loops.kept;
+      if (shift > lc.reoptimise_correction_m) moved = true;
+      continue;
+    }
+    links_.pop_back();  // large: wait for confirmation
+    linked_.erase({i, k});
+    pending_.push_back({link, correction});
   }
+  if (confirm_pending(k)) moved = true;
   return moved;
 }
 
-optimization::OptimizationResult Builder::solve(int node_limit, bool final) {
+// Accepts every pending closure that belongs to a group of at least group_size closures
+// (from distinct frames) whose corrections agree; drops pending closures that are too old.
+bool Builder::confirm_pending(int k) {
+  const auto& lc = config_.loops;
+  const double tol_rad = deg_to_rad(lc.group_tolerance_deg);
+  auto agree = [&](const PendingClosure& a, const PendingClosure& b) {
+    const Pose2& at = poses_[static_cast<std::size_t>(a.link.to)];
+    const Pose2 pa = a.correction * at, pb = b.correction * at;
+    return translation_distance(pa, pb) <= lc.group_tolerance_m && heading_distance(pa, pb) <= tol_rad;
+  };
+  std::vector<bool> accept(pending_.size(), false);
+  for (std::size_t a = 0; a < pending_.size(); ++a) {
+    std::set<int> frames{pending_[a].link.to};
+    for (std::size_t b = 0; b < pending_.size(); ++b)
+      if (b != a && agree(pending_[a], pending_[b])) frames.insert(pending_[b].link.to);
+    if (static_cast<int>(frames.size()) >= lc.group_size) accept[a] = true;
+  }
+  bool any = false;
+  std::vector<PendingClosure> still;
+  for (std::size_t a = 0; a < pending_.size(); ++a) {
+    if (accept[a]) {
+      links_.push_back(pending_[a].link);
+      linked_.insert({pending_[a].link.from, pending_[a].link.to});
+      ++result_.loops.kept;
+      any = true;
+    } else if (k - pending_[a].link.to < lc.group_window_frames) {
+      still.push_back(pending_[a]);
+    } else {
+      ++result_.loops_unconfirmed;
+    }
+  }
+  pending_.swap(still);
+  return any;
+}
+
+optimization::OptimizationResult Builder::solve(int node_limit, Solve mode) {
+  const bool final = mode == Solve::kFinal;
+  const bool robust = mode != Solve::kFinal;
   optimization::PoseGraph graph;
   for (int k = 0; k < node_limit; ++k) graph.add_node(poses_[static_cast<std::size_t>(k)]);
   for (const auto& l : links_) {
@@ -183,23 +268,23 @@ optimization::OptimizationResult Builder::solve(int node_limit, bool final) {
     const bool registration = l.kind != NetworkEdge::Kind::kOdometry;
     const double scale = registration ? registration_scale_ : odometry_scale_;
     graph.add_relative(l.from, l.to, l.measurement, scale * l.covariance,
-                       registration ? optimization::RobustKernel::cauchy(config_.robust_scale)
-                                    : optimization::RobustKernel::none());
+                       registration && robust ? optimization::RobustKernel::cauchy(config_.robust_scale)
+                                              : optimization::RobustKernel::none());
   }
   const double t_limit = frames_[static_cast<std::size_t>(node_limit - 1)].timestamp_s;
   std::vector<GpsObservation> gps;
   for (const auto& g : gps_)
-    if (final || g.timestamp_s <= t_limit) gps.push_back(g);
+    if (mode != Solve::kIncremental || g.timestamp_s <= t_limit) gps.push_back(g);
   const GpsConstraintStats stats =
       add_gps_constraints(frames_, gps, config_.gps, static_cast<std::size_t>(node_limit), &graph);
   if (final) result_.gps = stats;
   optimization::OptimizerConfig oc = config_.optimizer;
   oc.compute_covariances = final && config_.optimizer.compute_covariances;
-  if (!final) oc.max_rounds = std::min(oc.max_rounds, 3);
+  if (mode == Solve::kIncremental) oc.max_rounds = std::min(oc.max_rounds, 3);
   optimization::OptimizationResult r = optimization::optimize(graph, oc);
   if (r.ok())
     for (int k = 0; k < node_limit; ++k) poses_[static_cast<std::size_t>(k)] = r.poses[static_cast<std::size_t>(k)];
-  if (!final) ++result_.incremental_solves;
+  if (mode == Solve::kIncremental) ++result_.incremental_solves;
   return r;
 }
 
@@ -209,7 +294,7 @@ optimization::OptimizationResult Builder::solve(int node_limit, bool final) {
 void Builder::calibrate() {
   constexpr double kMedianChi2Dof3 = 2.3660;
   for (int round = 0; round < config_.calibration_rounds; ++round) {
-    const optimization::OptimizationResult r = solve(static_cast<int>(frames_.size()), false);
+    const optimization::OptimizationResult r = solve(static_cast<int>(frames_.size()), Solve::kRobust);
     if (!r.ok()) return;
     std::vector<double> reg, odo;
     for (std::size_t k = 0; k < links_.size() && k < r.mahalanobis.relative.size(); ++k) {
@@ -292,7 +377,7 @@ MappingResult Builder::run() {
       if (gps_[w.begin].timestamp_s <= frames_[static_cast<std::size_t>(k)].timestamp_s) ++seen;
     if (seen > gps_seen_) resolve = resolve || seen > 1, gps_seen_ = seen;
     if (resolve) {
-      solve(k + 1, false);
+      solve(k + 1, Solve::kIncremental);
       travel_since_closure_m_ = 0.0;
     }
   }
@@ -300,7 +385,7 @@ MappingResult Builder::run() {
   time_stage("registration", t0);
 
   t0 = Clock::now();
-  solve(n, false);
+  solve(n, Solve::kRobust);
   if (config_.dense.enabled) dense_pass();
   time_stage("dense overlap", t0);
 
@@ -308,14 +393,17 @@ MappingResult Builder::run() {
   if (config_.calibrate_covariances) calibrate();
   result_.registration_scale = registration_scale_ * config_.icp_covariance_scale;
   result_.odometry_scale = odometry_scale_;
-  result_.final_solve = solve(n, true);
-  // Drop registration constraints the solution contradicts, then solve again.
-  for (int pass = 0; pass < 2 && result_.final_solve.ok(); ++pass) {
-    const std::size_t dropped = drop_outliers(result_.final_solve.mahalanobis.relative);
+  // The robust solve finds the registration constraints the network contradicts; they
+  // are dropped, and the inliers are solved once more by plain least squares (the
+  // Lu-Milios rounds proper, which converge in a few rounds).
+  optimization::OptimizationResult robust = solve(n, Solve::kRobust);
+  for (int pass = 0; pass < 2 && robust.ok(); ++pass) {
+    const std::size_t dropped = drop_outliers(robust.mahalanobis.relative);
     if (dropped == 0) break;
     result_.outliers_dropped += dropped;
-    result_.final_solve = solve(n, true);
+    robust = solve(n, Solve::kRobust);
   }
+  result_.final_solve = solve(n, Solve::kFinal);
   time_stage("optimisation", t0);
 
   if (!result_.final_solve.ok()) {

@@ -25,6 +25,11 @@ namespace umbra::mapping {
 
 struct SequentialConfig {
   int neighbours = 3;             ///< register each frame with this many predecessors
+  /// The link to the previous frame registers against a local map of this many
+  /// previous frames (merged in the previous frame's coordinates) instead of that
+  /// frame alone: sparse outdoor scans then still find enough correspondences.
+  /// 1 = plain pairwise registration (the paper).
+  int submap_frames = 5;
   double min_inlier_ratio = 0.3;  ///< a match explaining less of the scan is not used
 };
 
@@ -51,6 +56,14 @@ struct LoopClosureConfig {
   double refine_sigma_rotation_deg = 1.5;
   double min_inlier_ratio = 0.5;   ///< verification of a loop match
   double reoptimise_correction_m = 0.05;  ///< re-optimise when a closure moves the frame more
+  /// A closure that would move the estimate by more than this is held until closures
+  /// of other frames agree on the same correction (a single match can alias along a
+  /// repetitive facade; several consecutive ones rarely alias the same way).
+  double group_above_correction_m = 0.5;
+  int group_size = 3;               ///< agreeing closures from distinct frames needed
+  int group_window_frames = 10;     ///< pending closures older than this are dropped
+  double group_tolerance_m = 0.5;   ///< corrections agree when they place a frame this close ...
+  double group_tolerance_deg = 2.0;  ///< ... and this close in heading
 };
 
 struct DenseConfig {
@@ -109,6 +122,7 @@ struct MappingResult {
   std::vector<Pose2> poses;          ///< optimised
   std::vector<Eigen::Matrix3d> covariances;
   ConstraintCounts sequential, loops, dense;
+  std::size_t loops_unconfirmed = 0;  ///< large-correction closures no other closure confirmed
   std::size_t correlative_searches = 0;
   std::size_t correlative_found = 0;
   std::size_t outliers_dropped = 0;  ///< registration constraints the final solve contradicted
