@@ -1,3 +1,5 @@
+#include <cstdlib>
+
 #include "config/bindings.hpp"
 
 namespace umbra::config {
@@ -24,6 +26,8 @@ void bind(ParamSet& p, const std::string& prefix, registration::IcpConfig& c) {
   p.add(k + "convergence_translation_m", &c.convergence_translation_m, {1e-9, 1.0}, "m",
         "converged when an iteration moves less than this ...");
   p.add(k + "convergence_rotation_rad", &c.convergence_rotation_rad, {1e-10, 1.0}, "rad", "... and turns less than this");
+  p.add(k + "convergence_sigma_fraction", &c.convergence_sigma_fraction, {0.0, 1.0}, "sigma",
+        "... or when a step is shorter than this fraction of the estimate's own sigma");
   p.add(k + "degeneracy_ratio", &c.degeneracy_ratio, {0.0, 1.0}, "",
         "directions with less than this share of the strongest information are unconstrained");
   p.add(k + "covariance_scale", &c.covariance_scale, {1e-3, 1e6}, "", "multiplies the estimated covariance");
@@ -71,8 +75,9 @@ void bind(ParamSet& p, const std::string& prefix, geo::GpsFilterConfig& c) {
 
 void bind(ParamSet& p, const std::string& prefix, mapping::GpsAnchorConfig& c) {
   const std::string k = prefix + ".";
-  p.add(k + "mode", &c.mode, {"fixes", "poses"},
-        "fixes: each fix constrains a frame's position; poses: the paper's entry/exit pose constraints");
+  p.add(k + "mode", &c.mode, {"fixes", "poses", "paper"},
+        "fixes: each fix constrains a frame's position; poses: entry and exit window poses anchor their frames; "
+        "paper: entry pose anchors, eq. (3)-(4) ties the exit to it");
   add_vector2(p, k + "antenna_in_robot_m", &c.antenna_in_robot_m, {-20.0, 20.0}, "m",
               "GPS antenna position in the robot frame [x forward, y left]");
   p.add(k + "max_time_to_frame_s", &c.max_time_to_frame_s, {0.0, 60.0}, "s",
@@ -114,6 +119,41 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
         "register each frame with this many predecessors");
   p.add(k + "sequential.submap_frames", &c.sequential.submap_frames, {1, 100}, "frames",
         "the link to the previous frame registers against a local map of this many frames (1: pairwise)");
+  p.add_custom(
+      k + "sequential.long_gaps",
+      [&c] {
+        std::string t = "[";
+        for (std::size_t i = 0; i < c.sequential.long_gaps.size(); ++i) t += (i ? ", " : "") + std::to_string(c.sequential.long_gaps[i]);
+        return t + "]";
+      },
+      [&c](const std::string& text) -> std::string {
+        std::string body = text;
+        if (body.size() >= 2 && body.front() == '[' && body.back() == ']') body = body.substr(1, body.size() - 2);
+        std::vector<int> gaps;
+        std::size_t pos = 0;
+        while (pos < body.size()) {
+          const std::size_t comma = std::min(body.find(',', pos), body.size());
+          const std::string item = body.substr(pos, comma - pos);
+          char* end = nullptr;
+          const long v = std::strtol(item.c_str(), &end, 10);
+          if (end == item.c_str() || v < 1 || v > 100000) return "expected a list of frame gaps >= 1, got '" + text + "'";
+          gaps.push_back(static_cast<int>(v));
+          pos = comma + 1;
+        }
+        c.sequential.long_gaps = gaps;
+        return {};
+      },
+      "list of frame gaps, each >= 1 ([] for none)", "frames", "further links along the same pass at these gaps");
+  p.add(k + "sequential.max_long_link_m", &c.sequential.max_long_link_m, {0.0, 10000.0}, "m",
+        "long links only while the path between the frames is shorter than this");
+  p.add(k + "sequential.long_sigma_translation_m", &c.sequential.long_sigma_translation_m, {0.001, 100.0}, "m",
+        "prediction sigma of a long link ...");
+  p.add(k + "sequential.long_sigma_translation_per_m", &c.sequential.long_sigma_translation_per_m, {0.0, 1.0}, "m/m",
+        "... growing with the path");
+  p.add(k + "sequential.long_sigma_rotation_deg", &c.sequential.long_sigma_rotation_deg, {0.001, 180.0}, "deg",
+        "rotation sigma of a long link ...");
+  p.add(k + "sequential.long_sigma_rotation_deg_per_m", &c.sequential.long_sigma_rotation_deg_per_m, {0.0, 10.0},
+        "deg/m", "... growing with the path");
   p.add(k + "sequential.min_inlier_ratio", &c.sequential.min_inlier_ratio, {0.0, 1.0}, "",
         "sequential matches explaining less of the scan are not used");
   auto& l = c.loops;
@@ -151,6 +191,7 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
   p.add(k + "loops.group_tolerance_deg", &l.group_tolerance_deg, {0.0, 180.0}, "deg", "... and this");
   auto& d = c.dense;
   p.add(k + "dense.enabled", &d.enabled, "register every remaining overlapping pair before the final solve");
+  p.add(k + "dense.passes", &d.passes, {0, 20}, "count", "register, solve and repeat from the better poses");
   p.add(k + "dense.radius_m", &d.radius_m, {0.0, 1000.0}, "m", "pairs of frames closer than this ...");
   p.add(k + "dense.max_centre_distance_m", &d.max_centre_distance_m, {0.0, 1000.0}, "m", "... with scan centres closer than this");
   p.add(k + "dense.max_per_frame", &d.max_per_frame, {0, 100}, "frames", "at most this many per frame, one per visit");

@@ -53,10 +53,15 @@ void bind(ParamSet& p, const std::string& prefix, scan::PreprocessConfig& c) {
   p.add(k + "normals.max_fit_error_m", &c.normals.max_fit_error_m, {0.0, 10.0}, "m",
         "points whose line fit error exceeds this are dropped (high curvature, noise)");
   p.add(k + "foliage.enabled", &c.foliage.enabled, "remove clusters that look like foliage");
-  p.add(k + "foliage.max_roughness_m", &c.foliage.max_roughness_m, {0.0, 10.0}, "m",
-        "clusters whose RMS line-fit error exceeds this are foliage");
-  p.add(k + "foliage.max_range_jitter_m", &c.foliage.max_range_jitter_m, {0.0, 10.0}, "m",
-        "clusters whose beam-to-beam range jitter exceeds this are foliage");
+  p.add(k + "foliage.range_noise_m", &c.foliage.range_noise_m, {0.0, 1.0}, "m",
+        "laser range noise sigma: the jitter a smooth surface shows head-on");
+  p.add(k + "foliage.bearing_noise_deg", &c.foliage.bearing_noise_deg, {0.0, 5.0}, "deg",
+        "laser bearing noise sigma: adds r tan(incidence) sigma to the expected jitter");
+  p.add(k + "foliage.max_incidence_deg", &c.foliage.max_incidence_deg, {0.0, 89.9}, "deg",
+        "incidence angle at which tan(incidence) is capped");
+  p.add(k + "foliage.max_noise_ratio", &c.foliage.max_noise_ratio, {1.0, 100.0}, "",
+        "a cluster jittering or rough beyond this many times the expected jitter is foliage ...");
+  p.add(k + "foliage.min_foliage_jitter_m", &c.foliage.min_foliage_jitter_m, {0.0, 10.0}, "m", "... and beyond this");
   p.add(k + "foliage.min_blob_minor_spread_m", &c.foliage.min_blob_minor_spread_m, {0.0, 100.0}, "m",
         "a blob: spread across its principal axis above this ...");
   p.add(k + "foliage.min_blob_ratio", &c.foliage.min_blob_ratio, {0.0, 1.0}, "",

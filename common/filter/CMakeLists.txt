@@ -1,1 +1,1 @@
-umbra_add_stage(filter SOURCES motion_model.cpp DEPS umbra_core)
+umbra_add_stage(filter SOURCES motion_model.cpp ukf.cpp DEPS umbra_core)

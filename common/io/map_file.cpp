@@ -23,17 +23,26 @@ std::string errno_text(int err) { return std::strerror(err); }
 /// A regular file read through stdio, its size taken when it is opened.
 class FileSource : public ByteSource {
  public:
-  explicit FileSource(const std::string& path) : path_(path), file_(std::fopen(path.c_str(), "rb")) {
-    if (!file_) throw FileError(path, 0, "", "cannot open: " + errno_text(errno));
+  /// Opened without blocking (a FIFO would wait for a writer) and checked to be a
+  /// regular file before anything is read.
+  explicit FileSource(const std::string& path) : path_(path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+    if (fd < 0) throw FileError(path, 0, "", "cannot open: " + errno_text(errno));
     struct stat st {};
-    if (::fstat(::fileno(file_), &st) != 0) {
+    if (::fstat(fd, &st) != 0) {
       const int err = errno;
-      std::fclose(file_);
+      ::close(fd);
       throw FileError(path, 0, "", "cannot stat: " + errno_text(err));
     }
-    if (!S_ISREG(st.st_mode)) {
-      std::fclose(file_);
+    if (!S_ISREG(st.st_mode)) {  // O_NONBLOCK has no effect on a regular file
+      ::close(fd);
       throw FileError(path, 0, "", S_ISDIR(st.st_mode) ? "is a directory" : "not a regular file");
+    }
+    file_ = ::fdopen(fd, "rb");
+    if (!file_) {
+      const int err = errno;
+      ::close(fd);
+      throw FileError(path, 0, "", "cannot open: " + errno_text(err));
     }
     size_ = static_cast<std::uint64_t>(st.st_size);
   }
@@ -57,7 +66,7 @@ class FileSource : public ByteSource {
 
  private:
   std::string path_;
-  std::FILE* file_;
+  std::FILE* file_ = nullptr;
 };
 
 Map assemble(MapInfo&& info, std::vector<MapFrame>&& frames, MapInfo* info_out) {

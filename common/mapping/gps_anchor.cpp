@@ -122,7 +122,7 @@ GpsConstraintStats add_gps_constraints(const std::vector<KeyFrame>& frames, cons
     stats.windows = split_windows(gps, config.window_gap_s).size();
     return stats;
   }
-  // "poses": the paper's entry/exit pose constraints.
+  // "poses" / "paper": window poses.
   const auto windows = split_windows(gps, config.window_gap_s);
   stats.windows = windows.size();
   std::vector<std::pair<int, std::pair<Pose2, Eigen::Matrix3d>>> anchors;
@@ -139,7 +139,12 @@ GpsConstraintStats add_gps_constraints(const std::vector<KeyFrame>& frames, cons
     anchors.push_back({node, {pose, cov}});
   }
   if (anchors.empty()) return stats;
-  // Entry: absolute; every later window: relative to the entry, eq. (3)-(4).
+  if (config.mode == "poses") {
+    for (const auto& a : anchors) graph->add_prior(a.first, a.second.first, a.second.second);
+    stats.pose_priors = anchors.size();
+    return stats;
+  }
+  // "paper": entry absolute; every later window relative to the entry, eq. (3)-(4).
   graph->add_prior(anchors.front().first, anchors.front().second.first, anchors.front().second.second);
   ++stats.pose_priors;
   for (std::size_t k = 1; k < anchors.size(); ++k) {

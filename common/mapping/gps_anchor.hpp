@@ -3,10 +3,13 @@
 // entrance and exit of the GPS-blocked area tie the map to the world.
 //  - mode "fixes": every accepted fix is an absolute position constraint on the map
 //    frame nearest in time, through the odometry from that frame to the fix's time;
-//  - mode "poses" (the paper's form): the entry and exit windows each give a pose
-//    (x, y, heading) of one frame by a rigid fit of the odometry track to the fixes;
-//    the entry pose anchors absolutely and the relation between the entry and exit
-//    poses, eq. (3) T = g(X_0, X_n), constrains them relatively, eq. (4).
+//  - mode "poses": the entry and exit windows each give a pose (x, y, heading) of one
+//    frame by a rigid fit of the odometry track to the fixes, and each anchors that
+//    frame absolutely;
+//  - mode "paper" (the paper's form): the entry pose anchors absolutely and the
+//    relation between the entry and exit poses, eq. (3) T = g(X_0, X_n), constrains
+//    them relatively, eq. (4). The relation inherits the entry's heading error times
+//    the distance to the exit, so a far exit is held more loosely than in "poses".
 // The entry window also gives the initial alignment of the odometry frame to the map.
 #include <Eigen/Core>
 #include <string>
@@ -27,7 +30,7 @@ struct GpsObservation {
 };
 
 struct GpsAnchorConfig {
-  std::string mode = "fixes";  ///< "fixes" or "poses"
+  std::string mode = "fixes";  ///< "fixes", "poses" or "paper"
   Eigen::Vector2d antenna_in_robot_m = Eigen::Vector2d::Zero();
   double max_time_to_frame_s = 2.5;  ///< a fix farther in time from every frame is unused
   double window_gap_s = 20.0;        ///< fixes further apart than this start a new window

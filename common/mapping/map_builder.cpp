@@ -45,6 +45,7 @@ class Builder {
  private:
   void initialise();
   void add_sequential(int k);
+  void add_long_links(int k);
   registration::ReferenceScan local_submap(int last, int frames) const;
   bool close_loops(int k);
   void dense_pass();
@@ -160,6 +161,22 @@ void Builder::add_sequential(int k) {
   poses_[static_cast<std::size_t>(k)] = poses_[static_cast<std::size_t>(k - 1)] * step;
   travel_since_closure_m_ += std::hypot(step.x, step.y);
   travel_at_[static_cast<std::size_t>(k)] = travel_at_[static_cast<std::size_t>(k - 1)] + std::hypot(step.x, step.y);
+}
+
+void Builder::add_long_links(int k) {
+  const auto& sc = config_.sequential;
+  for (int gap : sc.long_gaps) {
+    const int j = k - gap;
+    if (gap <= sc.neighbours || j < 0) continue;
+    const double path = travel_at_[static_cast<std::size_t>(k)] - travel_at_[static_cast<std::size_t>(j)];
+    if (path > sc.max_long_link_m) break;
+    registration::IcpPrior prior;
+    prior.guess = poses_[static_cast<std::size_t>(j)].between(poses_[static_cast<std::size_t>(k)]);
+    prior.sigma_translation_m = sc.long_sigma_translation_m + sc.long_sigma_translation_per_m * path;
+    prior.sigma_rotation_rad = deg_to_rad(sc.long_sigma_rotation_deg + sc.long_sigma_rotation_deg_per_m * path);
+    ++result_.sequential.tried;
+    if (try_link(j, k, prior, NetworkEdge::Kind::kSequential, sc.min_inlier_ratio)) ++result_.sequential.kept;
+  }
 }
 
 bool Builder::close_loops(int k) {
@@ -306,10 +323,12 @@ void Builder::calibrate() {
       std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
       return v[v.size() / 2];
     };
-    const double f_reg = median(reg) / kMedianChi2Dof3, f_odo = median(odo) / kMedianChi2Dof3;
+    // Only registration: odometry errors are systematic (scale, turn bias), so its
+    // residuals say little about its variance; its model stays as configured.
+    (void)odo;
+    const double f_reg = median(reg) / kMedianChi2Dof3;
     registration_scale_ *= f_reg;
-    odometry_scale_ *= f_odo;
-    if (std::abs(f_reg - 1.0) < 0.1 && std::abs(f_odo - 1.0) < 0.1) return;
+    if (std::abs(f_reg - 1.0) < 0.1) return;
   }
 }
 
@@ -370,6 +389,7 @@ MappingResult Builder::run() {
   for (int k = 1; k < n; ++k) {
     report("registration", static_cast<std::size_t>(k), static_cast<std::size_t>(n));
     add_sequential(k);
+    add_long_links(k);
     bool resolve = config_.loops.enabled && close_loops(k);
     // A new GPS window (the exit of the blocked area) corrects the drift like a loop does.
     std::size_t seen = 0;
@@ -386,7 +406,10 @@ MappingResult Builder::run() {
 
   t0 = Clock::now();
   solve(n, Solve::kRobust);
-  if (config_.dense.enabled) dense_pass();
+  for (int pass = 0; config_.dense.enabled && pass < config_.dense.passes; ++pass) {
+    dense_pass();
+    solve(n, Solve::kRobust);
+  }
   time_stage("dense overlap", t0);
 
   t0 = Clock::now();

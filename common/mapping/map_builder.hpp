@@ -30,6 +30,15 @@ struct SequentialConfig {
   /// frame alone: sparse outdoor scans then still find enough correspondences.
   /// 1 = plain pairwise registration (the paper).
   int submap_frames = 5;
+  /// Further links along the same pass, at these frame gaps, while the path between the
+  /// frames is shorter than max_long_link_m: with a long-range laser a frame overlaps
+  /// frames tens of metres back, and those links keep the chain from random-walking.
+  std::vector<int> long_gaps = {5, 8, 13, 21, 34};
+  double max_long_link_m = 40.0;
+  double long_sigma_translation_m = 0.1;     ///< prediction sigma from the chain's estimate ...
+  double long_sigma_translation_per_m = 0.01;  ///< ... growing with the path between the frames
+  double long_sigma_rotation_deg = 0.5;
+  double long_sigma_rotation_deg_per_m = 0.02;
   double min_inlier_ratio = 0.3;  ///< a match explaining less of the scan is not used
 };
 
@@ -68,9 +77,10 @@ struct LoopClosureConfig {
 
 struct DenseConfig {
   bool enabled = true;
-  double radius_m = 4.0;            ///< register every earlier frame within this ...
-  double max_centre_distance_m = 8.0;
-  int max_per_frame = 4;            ///< ... at most this many per frame, one per visit
+  int passes = 2;                   ///< register, solve, and again from the better poses
+  double radius_m = 10.0;           ///< register every earlier frame within this ...
+  double max_centre_distance_m = 15.0;
+  int max_per_frame = 6;            ///< ... at most this many per frame, one per visit
   double sigma_translation_m = 0.2;  ///< prediction uncertainty of the optimised poses
   double sigma_rotation_deg = 2.0;
 };

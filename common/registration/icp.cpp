@@ -2,6 +2,7 @@
 #include "registration/icp.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "registration/icp_steps.hpp"
 
@@ -27,13 +28,18 @@ double rms_lever_arm(const ScanPoints& source) {
   return source.empty() ? 1.0 : std::sqrt(sum / static_cast<double>(source.size()));
 }
 
-// One iteration's update of the pose; false on numerical failure.
+// One iteration's update of the pose; false on numerical failure. *significance gets
+// the step's Mahalanobis length in sigmas (point_to_line; infinity for point_to_point).
 bool update_pose(const ReferenceScan& reference, const ScanPoints& source, const std::vector<Correspondence>& pairs,
-                 const IcpConfig& config, double lever_m, Pose2* pose) {
+                 const IcpConfig& config, double lever_m, Pose2* pose, double* significance) {
+  *significance = std::numeric_limits<double>::infinity();
   if (config.metric == IcpMetric::kPointToPoint) return solve_point_to_point(reference, source, pairs, pose);
   const Information info = accumulate(reference, source, pairs, *pose, config.metric);
   Eigen::Vector3d delta;
   if (!solve_constrained_step(info, lever_m, config.degeneracy_ratio, &delta)) return false;
+  const double dof = info.weight_sum * info.residual_dims - 3.0;
+  const double sigma2 = dof > 0.0 ? info.weighted_sq_sum / dof : 0.0;
+  if (sigma2 > 0.0) *significance = std::sqrt(std::max(0.0, delta.dot(info.H * delta)) / sigma2);
   *pose = Pose2(pose->x + delta.x(), pose->y + delta.y(), wrap_angle(pose->heading + delta.z()));
   return true;
 }
@@ -77,12 +83,14 @@ IcpResult align(const ReferenceScan& reference, const ScanPoints& source, const 
       break;
     }
     Pose2 next = pose;
-    if (!update_pose(reference, source, pairs, config, lever, &next)) {
+    double significance = 0.0;
+    if (!update_pose(reference, source, pairs, config, lever, &next, &significance)) {
       numerical_ok = false;
       break;
     }
     result.iterations = it;
-    const bool settled = same(next, pose) || (it > 2 && same(next, before));
+    const bool settled = same(next, pose) || (it > 2 && same(next, before)) ||
+                         significance < config.convergence_sigma_fraction;
     before = pose;
     pose = next;
     if (settled) {

@@ -36,6 +36,9 @@ struct IcpConfig {
   bool m_estimator = true;        ///< the paper's lambda weights; false: all weights 1
   double convergence_translation_m = 1e-4;
   double convergence_rotation_rad = 1e-5;
+  /// Also converged when a step is statistically insignificant: its Mahalanobis length
+  /// under the current information is below this fraction of one sigma (point_to_line).
+  double convergence_sigma_fraction = 0.01;
   /// A direction whose information is below this fraction of the strongest is unconstrained.
   double degeneracy_ratio = 2e-3;
   double covariance_scale = 1.0;         ///< multiplies the estimated covariance

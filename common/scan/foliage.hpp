@@ -15,8 +15,15 @@ namespace umbra::scan {
 
 struct FoliageConfig {
   bool enabled = true;
-  double max_roughness_m = 0.12;     ///< RMS distance of the cluster's points to their local lines
-  double max_range_jitter_m = 0.12;  ///< RMS second difference of range along the beams / sqrt(6)
+  /// A smooth surface's beam-to-beam range jitter is its range noise sigma_r plus the
+  /// bearing noise sigma_phi seen at incidence psi: sqrt(sigma_r^2 + (r tan(psi) sigma_phi)^2).
+  /// A cluster whose jitter or roughness exceeds max_noise_ratio times that, and at
+  /// least min_foliage_jitter_m, is foliage.
+  double range_noise_m = 0.03;
+  double bearing_noise_deg = 0.0;   ///< real SICK encoders: negligible; the paper's simulated laser: 0.2
+  double max_incidence_deg = 80.0;  ///< tan(psi) is capped here
+  double max_noise_ratio = 3.0;
+  double min_foliage_jitter_m = 0.08;
   /// A blob: minor spread above this while minor/major spread exceeds min_blob_ratio ...
   double min_blob_minor_spread_m = 0.15;
   double min_blob_ratio = 0.6;
@@ -27,11 +34,13 @@ struct FoliageConfig {
 struct ClusterShape {
   double roughness_m = 0.0;     ///< RMS of the point fit errors
   double range_jitter_m = 0.0;  ///< equals the range noise sigma on a smooth surface
+  double expected_jitter_m = 0.0;  ///< what a smooth surface at this range and incidence shows
   double major_spread_m = 0.0;  ///< standard deviation along the principal axis
   double minor_spread_m = 0.0;  ///< and across it
 };
 
-ClusterShape cluster_shape(const ProjectedScan& scan, const Cluster& cluster, const std::vector<PointNormal>& normals);
+ClusterShape cluster_shape(const ProjectedScan& scan, const Cluster& cluster, const std::vector<PointNormal>& normals,
+                           const FoliageConfig& config = {});
 
 bool is_foliage(const ClusterShape& shape, const FoliageConfig& config);
 

@@ -17,7 +17,7 @@ PreprocessResult preprocess(const LaserScan& scan, const SensorMounting& mountin
   out.points.points.reserve(projected.points.size());
   out.points.normals.reserve(projected.points.size());
   for (const Cluster& c : clustering.clusters) {
-    if (is_foliage(cluster_shape(projected, c, normals), config.foliage)) {
+    if (is_foliage(cluster_shape(projected, c, normals, config.foliage), config.foliage)) {
       ++out.clusters_foliage;
       out.points_foliage += c.size();
       continue;

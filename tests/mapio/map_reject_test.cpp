@@ -1,6 +1,7 @@
 // What read_map refuses, and that it says why: missing files, other formats, other
 // versions, every truncation, every flipped byte, broken structure, implausible contents.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cmath>
@@ -48,6 +49,8 @@ TEST(MapReject, MissingFileOrDirectoryIsAFileError) {
   EXPECT_THROW(io::read_map(dir + "nope.umap"), FileError);
   EXPECT_THROW(io::read_map_info(dir + "nope.umap"), FileError);
   EXPECT_THROW(io::read_map(dir), FileError);
+  ASSERT_EQ(::mkfifo((dir + "fifo").c_str(), 0600), 0);
+  EXPECT_THROW(io::read_map(dir + "fifo"), FileError) << "a FIFO is refused, not waited on";
   try {
     io::read_map(dir + "nope.umap");
   } catch (const FileError& e) {

@@ -22,6 +22,20 @@ namespace umbra::mapio::test {
 
 using Bytes = std::vector<std::uint8_t>;
 
+/// Folders made by test_dir(), removed when the test program exits normally.
+inline std::vector<std::string>& made_dirs() {
+  static struct Holder {
+    std::vector<std::string> dirs;
+    ~Holder() {
+      for (const std::string& d : dirs) {
+        std::error_code ignored;
+        std::filesystem::remove_all(d, ignored);
+      }
+    }
+  } holder;
+  return holder.dirs;
+}
+
 /// A fresh folder for the running test.
 inline std::string test_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
@@ -29,6 +43,7 @@ inline std::string test_dir() {
                           info->test_suite_name() + "_" + info->name();
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  made_dirs().push_back(dir);
   return dir + "/";
 }
 

@@ -64,14 +64,15 @@ TEST(Preprocess, FoliageClustersAreRemoved) {
 
 TEST(Preprocess, FoliageShapeRules) {
   FoliageConfig c;
-  // {roughness, range jitter, major spread, minor spread}
-  EXPECT_TRUE(is_foliage({0.2, 0.01, 0.5, 0.4}, c));    // rough
-  EXPECT_TRUE(is_foliage({0.02, 0.15, 0.1, 0.07}, c));  // ranges jump from beam to beam
-  EXPECT_FALSE(is_foliage({0.01, 0.01, 2.0, 0.01}, c));  // a wall
-  EXPECT_FALSE(is_foliage({0.01, 0.01, 1.0, 0.6}, c));   // a clean corner: blob-shaped but smooth
-  EXPECT_TRUE(is_foliage({0.04, 0.02, 0.5, 0.4}, c));    // a scattered blob
+  // {roughness, range jitter, expected jitter, major spread, minor spread}
+  EXPECT_TRUE(is_foliage({0.2, 0.01, 0.03, 0.5, 0.4}, c));     // rough
+  EXPECT_TRUE(is_foliage({0.02, 0.15, 0.03, 0.1, 0.07}, c));   // ranges jump from beam to beam
+  EXPECT_FALSE(is_foliage({0.01, 0.01, 0.03, 2.0, 0.01}, c));  // a wall
+  EXPECT_FALSE(is_foliage({0.05, 0.3, 0.2, 3.0, 0.05}, c));    // a far wall at grazing incidence: noisy, expected
+  EXPECT_FALSE(is_foliage({0.01, 0.01, 0.03, 1.0, 0.6}, c));   // a clean corner: blob-shaped but smooth
+  EXPECT_TRUE(is_foliage({0.04, 0.02, 0.03, 0.5, 0.4}, c));    // a scattered blob
   c.enabled = false;
-  EXPECT_FALSE(is_foliage({0.2, 0.2, 0.5, 0.4}, c));
+  EXPECT_FALSE(is_foliage({0.2, 0.2, 0.03, 0.5, 0.4}, c));
 }
 
 TEST(Preprocess, MountingMovesPointsIntoTheRobotFrame) {

@@ -79,22 +79,37 @@ Map dataset_map(const std::string& prefix) {
   return map;
 }
 
-double median_ms(int repeats, const std::function<void()>& step) {
+struct Step {
+  Step(const char* step_name, const char* step_note, std::function<void()> step)
+      : name(step_name), note(step_note), run(std::move(step)) {}
+  const char* name;
+  const char* note;
+  std::function<void()> run;
   std::vector<double> ms;
-  for (int r = 0; r < repeats; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    step();
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
+};
+
+/// One untimed warm-up round of every step (page faults, allocator, caches), then
+/// `repeats` rounds, the steps interleaved so that they see the same machine state.
+void time_steps(std::vector<Step>& steps, int repeats) {
+  for (Step& s : steps) s.run();
+  for (int r = 0; r < repeats; ++r)
+    for (Step& s : steps) {
+      const auto t0 = std::chrono::steady_clock::now();
+      s.run();
+      s.ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
 }
 
 int run(int argc, char** argv) {
   std::string frames_text = "1000", points_text = "300", repeats_text = "5", dir, keep, dataset;
   app::Options opts("bench_map_io", "[options]",
-                    "Times encode/write/read/decode/info of a synthetic map and reports the file size\n"
-                    "(median of --repeats runs of each step).");
+                    "Times encode/write/read/decode/info of a synthetic (or --dataset) map and reports the\n"
+                    "file size: one warm-up round, then the median of --repeats interleaved rounds.");
   opts.value("frames", "N", "map frames (default 1000)", &frames_text);
   opts.value("points", "N", "points per frame (default 300)", &points_text);
   opts.value("repeats", "N", "runs of each step; the median is reported (default 5)", &repeats_text);
@@ -116,12 +131,19 @@ int run(int argc, char** argv) {
   std::size_t total_points = 0;
   for (const MapFrame& f : map.frames) total_points += f.scan.size();
   std::vector<std::uint8_t> bytes;
-  const double encode = median_ms(repeats, [&] { bytes = io::encode_map(map); });
-  const double write = median_ms(repeats, [&] { io::write_map(path, map); });
   std::size_t loaded = 0;
-  const double read = median_ms(repeats, [&] { loaded = io::read_map(path).frames.size(); });
-  const double decode = median_ms(repeats, [&] { loaded = io::decode_map(bytes).frames.size(); });
-  const double info = median_ms(repeats, [&] { loaded = io::read_map_info(path).frame_count; });
+  std::uint64_t header_frames = 0;
+  std::vector<Step> steps = {
+      {"encode_map", "", [&] {
+         bytes = {};  // as in write_map: the previous encoding is gone before the next one
+         bytes = io::encode_map(map);
+       }},
+      {"write_map", "(encode + write + fsync + rename)", [&] { io::write_map(path, map); }},
+      {"read_map", "(validating)", [&] { loaded = io::read_map(path).frames.size(); }},
+      {"decode_map", "(validating, from memory)", [&] { loaded = io::decode_map(bytes).frames.size(); }},
+      {"read_map_info", "(header only)", [&] { header_frames = io::read_map_info(path).frame_count; }},
+  };
+  time_steps(steps, repeats);
   std::filesystem::remove(path);
   if (!keep.empty()) io::write_map(keep, map);
 
@@ -130,12 +152,8 @@ int run(int argc, char** argv) {
               map.frames.empty() ? 0.0 : double(total_points) / double(map.frames.size()), bytes.size(),
               double(bytes.size()) / 1e6, total_points > 0 ? double(bytes.size()) / double(total_points) : 0.0,
               repeats);
-  std::printf("encode_map     %8.2f ms\n", encode);
-  std::printf("write_map      %8.2f ms  (encode + write + fsync + rename)\n", write);
-  std::printf("read_map       %8.2f ms  (validating)\n", read);
-  std::printf("decode_map     %8.2f ms  (validating, from memory)\n", decode);
-  std::printf("read_map_info  %8.2f ms  (header only)\n", info);
-  return loaded == map.frames.size() ? 0 : 1;
+  for (const Step& step : steps) std::printf("%-14s %8.2f ms  %s\n", step.name, median(step.ms), step.note);
+  return loaded == map.frames.size() && header_frames == map.frames.size() ? 0 : 1;
 }
 
 }  // namespace

@@ -1,0 +1,98 @@
+#include "config/bindings.hpp"
+#include "config/bindings_localization.hpp"
+
+namespace umbra::config {
+
+void bind(ParamSet& p, const std::string& prefix, filter::UkfConfig& c) {
+  const std::string k = prefix + ".";
+  p.add(k + "alpha", &c.alpha, {1e-4, 1.0}, "", "sigma point spread of the scaled unscented transform");
+  p.add(k + "beta", &c.beta, {0.0, 10.0}, "", "prior knowledge of the distribution (2: Gaussian)");
+  p.add(k + "kappa", &c.kappa, {-2.9, 100.0}, "", "secondary scaling (3 + kappa must stay positive)");
+  p.add(k + "gate_chi2", &c.gate_chi2, {0.1, 1e9}, "",
+        "innovations with a larger squared Mahalanobis distance are rejected (3 dof: 11.34 = 99 %, 16.27 = 99.9 %)");
+}
+
+void bind(ParamSet& p, const std::string& prefix, localization::MapMatcherConfig& c) {
+  const std::string k = prefix + ".";
+  p.add(k + "candidate_frames", &c.candidate_frames, {1, 50}, "frames",
+        "map frames tried per scan at most, nearest scan centre first");
+  p.add(k + "max_centre_distance_m", &c.max_centre_distance_m, {0.1, 1000.0}, "m",
+        "no map frame centre this close to the scan centre: outside the map");
+  p.add(k + "min_inlier_ratio", &c.min_inlier_ratio, {0.0, 1.0}, "",
+        "a match explaining less of the scan is not verified (the next frame is tried)");
+  p.add(k + "min_prior_sigma_translation_m", &c.min_prior_sigma_translation_m, {0.0, 100.0}, "m",
+        "floor of the ICP prior's translation sigma (from the predicted covariance)");
+  p.add(k + "min_prior_sigma_rotation_rad", &c.min_prior_sigma_rotation_rad, {0.0, 3.2}, "rad",
+        "floor of the ICP prior's rotation sigma");
+  p.add(k + "max_prior_sigma_translation_m", &c.max_prior_sigma_translation_m, {0.0, 100.0}, "m",
+        "cap of the ICP prior's translation sigma (wider: the recovery search's job)");
+  p.add(k + "max_prior_sigma_rotation_rad", &c.max_prior_sigma_rotation_rad, {0.0, 3.2}, "rad",
+        "cap of the ICP prior's rotation sigma");
+}
+
+void bind(ParamSet& p, const std::string& prefix, localization::RecoveryConfig& c) {
+  const std::string k = prefix + ".";
+  config::bind(p, k + "correlative", c.correlative);
+  p.add(k + "start_translation_m", &c.start_translation_m, {0.01, 1000.0}, "m",
+        "first search window, +- about the dead-reckoned prediction");
+  p.add(k + "start_rotation_rad", &c.start_rotation_rad, {0.001, 3.2}, "rad", "first rotation window, +-");
+  p.add(k + "growth", &c.growth, {1.01, 10.0}, "", "window factor after each failed round");
+  p.add(k + "max_translation_m", &c.max_translation_m, {0.01, 1000.0}, "m", "widest translation window, +-");
+  p.add(k + "max_rotation_rad", &c.max_rotation_rad, {0.001, 3.2}, "rad", "widest rotation window, +-");
+  p.add(k + "max_rotation_per_search_rad", &c.max_rotation_per_search_rad, {0.001, 3.2}, "rad",
+        "wider rotation windows are split into parts searched on successive scans (one search per scan)");
+  p.add(k + "refine_sigma_translation_m", &c.refine_sigma_translation_m, {0.001, 100.0}, "m",
+        "ICP prior sigma about a correlative hit");
+  p.add(k + "refine_sigma_rotation_rad", &c.refine_sigma_rotation_rad, {0.0001, 3.2}, "rad", "... and its rotation");
+  p.add(k + "min_inlier_ratio", &c.min_inlier_ratio, {0.0, 1.0}, "",
+        "a re-acquisition must explain this much of the scan (with ICP trusted)");
+}
+
+void bind(ParamSet& p, const std::string& prefix, localization::GpsInitConfig& c) {
+  const std::string k = prefix + ".";
+  p.add(k + "min_fixes", &c.min_fixes, {2, 10000}, "fixes", "accepted fixes needed before the start");
+  p.add(k + "max_fixes", &c.max_fixes, {2, 10000}, "fixes", "the heading fit uses the first this many fixes at most");
+  p.add(k + "min_extent_m", &c.min_extent_m, {0.0, 10000.0}, "m", "the odometry track must span this much");
+  p.add(k + "max_rms_m", &c.max_rms_m, {0.0, 1000.0}, "m", "fit residual (RMS) above this: wait for more fixes");
+  add_vector2(p, k + "antenna_in_robot_m", &c.antenna_in_robot_m, {-20.0, 20.0}, "m",
+              "GPS antenna position in the robot frame [x forward, y left]");
+  p.add(k + "covariance_scale", &c.covariance_scale, {0.01, 1e6}, "",
+        "inflates the fit's covariance (odometry errors over the window)");
+  p.add(k + "min_sigma_translation_m", &c.min_sigma_translation_m, {0.0, 100.0}, "m", "floor of the start's position sigma");
+  p.add(k + "min_sigma_rotation_rad", &c.min_sigma_rotation_rad, {0.0, 3.2}, "rad", "floor of the start's heading sigma");
+}
+
+void bind(ParamSet& p, const std::string& prefix, localization::InitialPoseConfig& c) {
+  const std::string k = prefix + ".";
+  p.add(k + "sigma_translation_m", &c.sigma_translation_m, {0.001, 1000.0}, "m",
+        "1-sigma of an --initial-pose / --initial-pose-xy position");
+  p.add(k + "sigma_rotation_rad", &c.sigma_rotation_rad, {0.0001, 3.2}, "rad", "... and of its heading");
+}
+
+void bind(ParamSet& p, const std::string& prefix, localization::MapMatchingOnlyConfig& c) {
+  const std::string k = prefix + ".";
+  p.add(k + "prior_sigma_translation_m", &c.prior_sigma_translation_m, {0.001, 100.0}, "m",
+        "--compare-map-matching: ICP prior sigma about the last match moved by odometry");
+  p.add(k + "prior_sigma_rotation_rad", &c.prior_sigma_rotation_rad, {0.0001, 3.2}, "rad", "... and its rotation");
+}
+
+void bind_fusion(ParamSet& p, const std::string& prefix, localization::LocalizerConfig& c) {
+  const std::string k = prefix + ".";
+  p.add(k + "measurement_covariance_scale", &c.measurement_covariance_scale, {1e-3, 1e6}, "",
+        "the ICP covariance times this is the UKF's measurement noise");
+  p.add(k + "map_sigma_translation_m", &c.map_sigma_translation_m, {0.0, 100.0}, "m",
+        "uncertainty of a map frame's position, added to every match's noise (with the frame's covariance)");
+  p.add(k + "map_sigma_rotation_rad", &c.map_sigma_rotation_rad, {0.0, 3.2}, "rad", "... and of its heading");
+  p.add(k + "untrusted_sigma_m", &c.untrusted_sigma_m, {1.0, 1e9}, "m",
+        "measurement noise of an untrusted match (section 2's tests failed): very large");
+  p.add(k + "untrusted_sigma_rad", &c.untrusted_sigma_rad, {1.0, 1e9}, "rad", "... and of its heading");
+  p.add(k + "lost_after_scans", &c.lost_after_scans, {1, 1000000}, "scans",
+        "scans in a row without an accepted match before the status is lost");
+  p.add(k + "lost_sigma_m", &c.lost_sigma_m, {0.01, 1e6}, "m", "position 1-sigma above this: lost");
+  p.add(k + "max_invalid_beam_ratio", &c.max_invalid_beam_ratio, {0.0, 1.0}, "",
+        "scans with a larger share of NaN / invalid ranges are not matched (the filter only predicts)");
+  p.add(k + "min_scan_points", &c.min_scan_points, {1, 100000}, "points",
+        "scans with fewer preprocessed points are not matched");
+}
+
+}  // namespace umbra::config

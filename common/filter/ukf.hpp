@@ -1,0 +1,92 @@
+#pragma once
+// Yang et al. 2011, section 4.3: the UKF that fuses map matching with odometry dead
+// reckoning, over the vehicle pose (x, y, heading).
+//  - Scaled unscented transform (Julier & Uhlmann 2004, the paper's ref. 17): 2n+1
+//    sigma points from the Cholesky factor of the covariance, with alpha/beta/kappa.
+//  - Process model eq. (7): eq. (5) with the odometry increment; its noise is the
+//    increment's covariance (filter/motion_model.hpp), growing with the motion.
+//  - Measurement model eq. (8): the pose itself plus noise (the map-matching pose of
+//    eq. (6) is the observation), gated by the Mahalanobis distance of the innovation.
+// Headings are wrapped in every sigma point, averaged as a circular mean, and every
+// residual entering a covariance sum is a wrapped difference.
+#include <Eigen/Core>
+#include <functional>
+
+#include "core/pose2.hpp"
+#include "filter/motion_model.hpp"
+
+namespace umbra::filter {
+
+struct UkfConfig {
+  double alpha = 1.0;   ///< sigma point spread (scaled UT), (0, 1]
+  double beta = 2.0;    ///< prior knowledge of the distribution (2 = Gaussian)
+  double kappa = 0.0;   ///< secondary scaling; n + kappa > 0
+  /// Innovations with a squared Mahalanobis distance above this are rejected
+  /// (chi-square, 3 degrees of freedom: 11.34 = 99 %, 16.27 = 99.9 %).
+  double gate_chi2 = 16.27;
+};
+
+/// The 2n+1 = 7 sigma points of a pose distribution and their weights.
+struct SigmaPoints {
+  bool ok = false;  ///< false when the covariance has no Cholesky factor
+  Eigen::Matrix<double, 3, 7> points = Eigen::Matrix<double, 3, 7>::Zero();
+  Eigen::Matrix<double, 7, 1> mean_weights = Eigen::Matrix<double, 7, 1>::Zero();
+  Eigen::Matrix<double, 7, 1> covariance_weights = Eigen::Matrix<double, 7, 1>::Zero();
+};
+
+/// Sigma points of N(mean, covariance) (headings wrapped).
+SigmaPoints make_sigma_points(const Pose2& mean, const Eigen::Matrix3d& covariance, const UkfConfig& config);
+
+/// Weighted mean of pose columns: arithmetic in x, y; circular in heading.
+Pose2 weighted_pose_mean(const Eigen::Matrix<double, 3, 7>& points, const Eigen::Matrix<double, 7, 1>& weights);
+
+struct UkfPredictResult {
+  bool ok = false;  ///< false: the covariance had no Cholesky factor; the state is unchanged
+};
+
+struct UkfUpdateResult {
+  bool accepted = false;          ///< the measurement was fused
+  bool gated = false;             ///< rejected by the Mahalanobis gate
+  bool numerical_failure = false;  ///< a factorisation failed; the state is unchanged
+  double mahalanobis2 = 0.0;      ///< squared Mahalanobis distance of the innovation
+  Eigen::Vector3d innovation = Eigen::Vector3d::Zero();  ///< z - predicted z, heading wrapped
+  Eigen::Matrix3d innovation_covariance = Eigen::Matrix3d::Zero();
+};
+
+class Ukf {
+ public:
+  explicit Ukf(const UkfConfig& config = {});
+
+  void reset(const Pose2& mean, const Eigen::Matrix3d& covariance);
+  const Pose2& mean() const { return mean_; }
+  const Eigen::Matrix3d& covariance() const { return covariance_; }
+  const UkfConfig& config() const { return config_; }
+
+  /// Deterministic part of a process model (the noise is additive, in the map frame).
+  using ProcessModel = std::function<Pose2(const Pose2&)>;
+  /// Propagates the sigma points through `model`; covariance += process_noise.
+  UkfPredictResult predict(const ProcessModel& model, const Eigen::Matrix3d& process_noise);
+  /// eq. (7): eq. (5) with the odometry increment. The increment's covariance (in the
+  /// vehicle frame at the start of the step) is rotated into the map frame.
+  UkfPredictResult predict(const OdometryIncrement& u, const MotionNoiseConfig& noise);
+
+  /// eq. (8): fuses a measured pose with covariance `measurement_noise`, unless its
+  /// innovation is beyond the gate.
+  UkfUpdateResult update(const Pose2& measured, const Eigen::Matrix3d& measurement_noise);
+  /// The same without fusing: what update() would see (for diagnostics and tests).
+  UkfUpdateResult innovation(const Pose2& measured, const Eigen::Matrix3d& measurement_noise) const;
+
+ private:
+  struct Moments;
+  bool measurement_moments(const Eigen::Matrix3d& measurement_noise, Moments* out) const;
+
+  UkfConfig config_;
+  Pose2 mean_;
+  Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Identity();
+};
+
+/// The process noise of one odometry increment in the map frame, for a vehicle at
+/// heading `heading_rad`: G C G^T with G = diag(R(heading), 1).
+Eigen::Matrix3d process_noise_in_map(const OdometryIncrement& u, const MotionNoiseConfig& noise, double heading_rad);
+
+}  // namespace umbra::filter

@@ -1,0 +1,150 @@
+#pragma once
+// The online localizer of Yang et al. 2011, section 4, scan by scan and without
+// look-ahead:
+//   predict (eq. (5), the UKF's process model eq. (7)) -> preprocess the scan as the
+//   mapper does (section 3.2) -> pick the map frame by scan centre (section 4.2) ->
+//   robust ICP against it, measured pose eq. (6) -> fuse in the UKF (eq. (8)) with the
+//   ICP covariance as measurement noise (very large when section 2's trust tests fail),
+//   gated by the Mahalanobis distance of the innovation.
+// Status per scan: `matched` (a verified match was fused), `odometry` (coasting, the
+// covariance growing), `lost` (no accepted match for lost_after_scans scans, the
+// position uncertainty above lost_sigma_m, or no map frame within reach). Until the
+// first verified match after the start, and whenever lost, each scan also runs one
+// step of the widening correlative search (recovery.hpp); a verified hit resets the
+// filter there. Scans that cannot be matched (NaN ranges, no returns, too few points)
+// only predict; a scan whose time does not advance is dropped and changes nothing.
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+
+#include "core/map.hpp"
+#include "core/sensor_data.hpp"
+#include "filter/motion_model.hpp"
+#include "filter/ukf.hpp"
+#include "localization/map_matcher.hpp"
+#include "localization/recovery.hpp"
+#include "scan/preprocess.hpp"
+
+namespace umbra::localization {
+
+enum class LocalizationStatus { kMatched, kOdometry, kLost };
+/// "matched" / "odometry" / "lost".
+const char* to_string(LocalizationStatus status);
+
+struct LocalizerConfig {
+  scan::PreprocessConfig scan;  ///< the mapper's preprocessing, same defaults
+  filter::MotionNoiseConfig motion;
+  filter::UkfConfig ukf;
+  MapMatcherConfig matcher;
+  RecoveryConfig recovery;
+  /// The ICP covariance is optimistic (correlated residuals, map errors): it is
+  /// multiplied by this to become the UKF's measurement noise.
+  double measurement_covariance_scale = 4.0;
+  /// Uncertainty of a map frame's pose, added to every match's measurement noise with
+  /// the frame's own covariance from the map: a match can be no better than the frame
+  /// it was made against (maps from surveyed or SLAM poses carry a few cm and tenths of
+  /// a degree of error per frame).
+  double map_sigma_translation_m = 0.03;
+  double map_sigma_rotation_rad = 0.006;
+  /// Measurement noise of an untrusted match (section 2's tests failed): very large.
+  double untrusted_sigma_m = 1000.0;
+  double untrusted_sigma_rad = 1000.0;
+  int lost_after_scans = 25;       ///< scans without an accepted match before `lost`
+  double lost_sigma_m = 1.0;       ///< position 1-sigma (major axis) above this: `lost`
+  double max_invalid_beam_ratio = 0.0;  ///< a scan with more NaN / invalid beams is not matched
+  int min_scan_points = 20;        ///< preprocessed points needed to match
+};
+
+struct ScanResult {
+  bool initialized = false;  ///< false: the localizer had no start yet, nothing else is valid
+  double timestamp_s = 0.0;
+  Pose2 pose;  ///< fused estimate, map frame
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  LocalizationStatus status = LocalizationStatus::kLost;
+  bool dropped = false;       ///< time did not advance: the scan was ignored, the estimate unchanged
+  bool scan_skipped = false;  ///< unusable for matching (invalid ranges, no returns, too few points)
+  bool outside_map = false;   ///< no map frame centre within reach
+  bool matched = false;       ///< a verified map match this scan
+  bool fused = false;         ///< the UKF accepted it (or the recovery reset the filter to it)
+  bool gated = false;         ///< a verified match the Mahalanobis gate rejected
+  bool searched = false;      ///< a correlative recovery search ran
+  bool recovered = false;     ///< the recovery re-acquired the map this scan (filter reset)
+  int frame_id = -1;          ///< map frame matched against (-1: none)
+  int frames_tried = 0;
+  int icp_inliers = 0;
+  int icp_correspondences = 0;
+  unsigned icp_trust_failures = 0;  ///< registration::TrustFailure bits of the match
+  int icp_iterations = 0;
+  double inlier_ratio = 0.0;
+  double mahalanobis2 = 0.0;
+  int scan_points = 0;        ///< after preprocessing
+  Pose2 predicted;            ///< eq. (5) prediction before the update
+  /// The raw map-matching pose, eq. (6), of this scan when the match verified (the
+  /// "without UKF" measurement); otherwise the prediction.
+  Pose2 map_match_pose;
+  bool map_match_valid = false;
+};
+
+struct LocalizerStats {
+  std::uint64_t scans = 0;
+  std::uint64_t dropped = 0;
+  std::uint64_t skipped = 0;
+  std::uint64_t outside_map = 0;
+  std::uint64_t matched = 0, odometry = 0, lost = 0;
+  std::uint64_t gated = 0;
+  std::uint64_t searches = 0, recoveries = 0;
+  std::uint64_t numerical_failures = 0;
+};
+
+class Localizer {
+ public:
+  /// Builds the matcher's per-frame search trees and the frame index (load-time work).
+  Localizer(const Map& map, const LocalizerConfig& config);
+
+  void set_mounting(const SensorMounting& mounting) { mounting_ = mounting; }
+  /// Starts at `pose` (map frame) with `covariance`, the vehicle's pose when the
+  /// odometry read `odometry`. The next scans predict from that reading. The first
+  /// verified match is still searched for (kidnapped starts recover).
+  void initialize(const Pose2& pose, const Eigen::Matrix3d& covariance, const Pose2& odometry);
+  bool initialized() const { return initialized_; }
+
+  /// One scan with the odometry pose at its time.
+  ScanResult process(const LaserScan& scan, const Pose2& odometry);
+
+  /// The last scan's preprocessed points (robot frame) and whether they were usable.
+  const ScanPoints& last_points() const { return points_; }
+  bool last_points_usable() const { return points_usable_; }
+  const MapMatcher& matcher() const { return *matcher_; }
+  const LocalizerStats& stats() const { return stats_; }
+  const LocalizerConfig& config() const { return config_; }
+  const filter::Ukf& filter() const { return ukf_; }
+
+ private:
+  void predict(const Pose2& odometry);
+  bool usable(const scan::PreprocessResult& pre) const;
+  void fuse(const MapMatch& m, ScanResult* r);
+  void search(const std::vector<FrameCandidate>& candidates, ScanResult* r);
+  void finish(ScanResult* r);
+  Eigen::Matrix3d measurement_noise(const MapMatch& m) const;
+
+  LocalizerConfig config_;
+  std::unique_ptr<MapMatcher> matcher_;
+  Recovery recovery_;
+  SensorMounting mounting_;
+  filter::Ukf ukf_;
+  bool initialized_ = false;
+  bool searching_ = true;  ///< not verified since the start, or lost
+  bool has_time_ = false;
+  double last_time_s_ = 0.0;
+  Pose2 last_odometry_;
+  int since_accepted_ = 0;
+  ScanResult last_;
+  ScanPoints points_;
+  bool points_usable_ = false;
+  LocalizerStats stats_;
+};
+
+/// Largest 1-sigma of the position (m): sqrt of the xy covariance's largest eigenvalue.
+double position_sigma(const Eigen::Matrix3d& covariance);
+
+}  // namespace umbra::localization

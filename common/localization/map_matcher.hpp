@@ -1,0 +1,97 @@
+#pragma once
+// Yang et al. 2011, section 4.2, map matching based localization:
+//  1. project the reference frame S_ref to the predicted pose (S*_ref);
+//  2. match the current scan S_cur with S*_ref by the robust ICP of section 2, its
+//     prior the prediction and its uncertainty;
+//  3. the measured pose, eq. (6): X* = X_pred (+) (tx, ty, tr).
+// The projection is done through ICP's initial guess: registering S_cur against S_ref
+// from the guess X_ref^-1 X_pred is the same problem as registering it against S*_ref
+// from the identity, and lets every map frame keep one search tree built at load time.
+// The reference is the frame whose scan centre is nearest (frame_index.hpp); when the
+// match does not verify (ICP untrusted, or too little of the scan explained), the next
+// nearest frames are tried.
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "core/map.hpp"
+#include "localization/frame_index.hpp"
+#include "registration/icp.hpp"
+
+namespace umbra::localization {
+
+struct MapMatcherConfig {
+  registration::IcpConfig icp;     ///< the mapper's robust ICP, same defaults
+  int candidate_frames = 3;        ///< frames tried at most per scan, nearest first
+  double max_centre_distance_m = 15.0;  ///< no frame centre this close: outside the map
+  double min_inlier_ratio = 0.3;   ///< a match explaining less of the scan is not verified
+  /// The ICP prior comes from the predicted covariance, kept within these bounds: a
+  /// floor so map noise does not fail the prediction test, a cap so a lost filter does
+  /// not open the correspondence gates wide (the correlative search handles that).
+  double min_prior_sigma_translation_m = 0.10;
+  double min_prior_sigma_rotation_rad = 0.02;
+  double max_prior_sigma_translation_m = 1.0;
+  double max_prior_sigma_rotation_rad = 0.2;
+};
+
+struct MapMatch {
+  bool attempted = false;  ///< a frame was in reach and the scan had points
+  bool verified = false;   ///< ICP trusted and min_inlier_ratio reached
+  int frame_index = -1;    ///< into the map's frames (-1: none)
+  std::uint32_t frame_id = 0;
+  int frames_tried = 0;
+  Pose2 pose;  ///< eq. (6), map frame
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();  ///< of pose, map frame
+  Pose2 correction;       ///< (tx, ty, tr): the match seen from the predicted pose
+  int inliers = 0;        ///< final pairs within the ICP inlier distance
+  registration::IcpResult icp;
+};
+
+class MapMatcher {
+ public:
+  /// Builds a search tree per map frame and the frame index (the map's load-time work).
+  MapMatcher(const Map& map, const MapMatcherConfig& config);
+
+  const MapMatcherConfig& config() const { return config_; }
+  std::size_t size() const { return poses_.size(); }
+  const FrameIndex& index() const { return index_; }
+  const Pose2& frame_pose(int frame) const { return poses_[static_cast<std::size_t>(frame)]; }
+  /// The map's covariance of the frame's pose (zero for maps built from given poses).
+  const Eigen::Matrix3d& frame_covariance(int frame) const { return covariances_[static_cast<std::size_t>(frame)]; }
+  std::uint32_t frame_id(int frame) const { return ids_[static_cast<std::size_t>(frame)]; }
+  const registration::ReferenceScan& reference(int frame) const { return references_[static_cast<std::size_t>(frame)]; }
+  std::size_t point_count() const { return points_; }
+
+  /// Frames to try for `scan` at `predicted`, nearest scan centre first.
+  std::vector<FrameCandidate> candidates(const ScanPoints& scan, const Pose2& predicted) const;
+
+  /// The ICP prior for a prediction with covariance `predicted_covariance` (bounded).
+  registration::IcpPrior prior(const Pose2& predicted, const Eigen::Matrix3d& predicted_covariance) const;
+
+  /// Matches against the candidates in order until one verifies; else returns the one
+  /// that explained most of the scan (not verified). `attempted` is false when no
+  /// frame is in reach or the scan is empty.
+  MapMatch match(const ScanPoints& scan, const Pose2& predicted, const Eigen::Matrix3d& predicted_covariance) const;
+  MapMatch match(const ScanPoints& scan, const std::vector<FrameCandidate>& candidates,
+                 const registration::IcpPrior& prior) const;
+
+  /// One ICP against one frame; `prior.guess` is the predicted pose in the map frame.
+  /// `min_inlier_ratio` decides `verified`.
+  MapMatch match_frame(int frame, const ScanPoints& scan, const registration::IcpPrior& prior,
+                       double min_inlier_ratio) const;
+
+ private:
+  MapMatcherConfig config_;
+  std::vector<registration::ReferenceScan> references_;
+  std::vector<Pose2> poses_;
+  std::vector<Eigen::Matrix3d> covariances_;
+  std::vector<std::uint32_t> ids_;
+  FrameIndex index_;
+  std::size_t points_ = 0;
+};
+
+/// Covariance of (x, y, heading) of a pose given in the frame `frame`, expressed in the
+/// parent frame: G C G^T with G = diag(R(frame.heading), 1).
+Eigen::Matrix3d covariance_in_parent(const Pose2& frame, const Eigen::Matrix3d& covariance);
+
+}  // namespace umbra::localization

@@ -1,0 +1,201 @@
+#include "localizer/localizer_app.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "app/options.hpp"
+#include "io/carmen_reader.hpp"
+#include "io/error.hpp"
+#include "io/map_file.hpp"
+#include "localization/comparison.hpp"
+#include "localizer/localizer_config.hpp"
+#include "localizer/outputs.hpp"
+#include "localizer/startup.hpp"
+#include "localizer/summary.hpp"
+#include "pipeline/drive_stream.hpp"
+
+namespace umbra::localizer {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+struct Args {
+  std::string map, log, initial_pose, initial_pose_xy;
+  OutputPaths out;
+  std::vector<std::string> configs, sets;
+  bool print_config = false, lenient = false, quiet = false;
+};
+
+app::Options make_options(Args* a) {
+  app::Options o("localizer", "--map MAP --log LOG|- [options]",
+                 "Localizes a drive in a map, scan by scan as if online (Yang et al. 2011, section 4): the\n"
+                 "odometry predicts (eq. 5), each scan is matched by robust ICP to the map frame whose scan\n"
+                 "centre is nearest (eq. 6), and a UKF fuses the two. Every scan gets a pose with a status:\n"
+                 "matched, odometry (coasting) or lost (searching the map with a widening window).\n"
+                 "The start comes from --initial-pose / --initial-pose-xy, else from the GPS fixes at the\n"
+                 "start of the drive (position, and heading from their track against the odometry); scans\n"
+                 "before it get no pose.");
+  o.value("map", "MAP", "map file written by the mapper", &a->map, true);
+  o.value("log", "LOG", "CARMEN log, plain or gzip; '-' reads standard input as it arrives", &a->log, true);
+  o.value("poses", "CSV", "pose per scan: timestamp,x,y,heading,latitude,longitude,sigma_x,sigma_y,sigma_heading,"
+          "status,frame_id,icp_inliers,latency_ms ('-' = stdout, line-buffered)", &a->out.poses);
+  o.value("tum", "FILE", "pose per scan as TUM", &a->out.tum);
+  o.value("nmea", "FILE", "GGA sentence per scan; fix quality 2 = map-matched, 6 = dead reckoning, 0 = lost "
+          "(position empty); HDOP field = horizontal 1-sigma in metres", &a->out.nmea);
+  o.value("initial-pose", "LAT,LON,HEADING_DEG", "start here (WGS84; heading in degrees counter-clockwise from east)",
+          &a->initial_pose);
+  o.value("initial-pose-xy", "X,Y,HEADING_RAD", "start here, map frame (m east, m north, rad counter-clockwise from east)",
+          &a->initial_pose_xy);
+  o.value("compare-dead-reckoning", "CSV", "also write dead reckoning from the same start", &a->out.dead_reckoning);
+  o.value("compare-map-matching", "CSV", "also write map matching without the UKF (raw eq. 6 poses, odometry "
+          "where the match is untrusted)", &a->out.map_matching);
+  o.flag("lenient", "skip and count malformed log lines instead of stopping", &a->lenient);
+  o.flag("quiet", "no summary on stderr (errors only)", &a->quiet);
+  o.config_options(&a->configs, &a->sets, &a->print_config);
+  o.epilog("Examples:\n"
+           "  localizer --map campus.map --log drive.log.gz --poses poses.csv\n"
+           "  zcat drive.log.gz | localizer --map campus.map --log - --poses - --nmea gga.nmea\n"
+           "Exit codes: 0 done, 2 bad usage or bad input (map missing, truncated, corrupted or of another\n"
+           "version; log line malformed without --lenient), 1 internal error.");
+  return o;
+}
+
+// The side-by-side estimates, started with the localizer.
+struct Comparisons {
+  std::optional<localization::DeadReckoning> dead_reckoning;
+  std::optional<localization::MapMatchingOnly> map_matching;
+};
+
+class Replay {
+ public:
+  Replay(const Args& a, const LocalizerProgramConfig& c, const Map& map, localization::Localizer& loc, Outputs& out,
+         RunReport& report)
+      : a_(a), c_(c), loc_(loc), out_(out), report_(report), gps_(map, c.gps_filter, c.gps_init),
+        start_(explicit_start(a.initial_pose, a.initial_pose_xy, map)) {
+    report_.start = start_ ? (a.initial_pose.empty() ? "--initial-pose-xy " + a.initial_pose_xy
+                                                     : "--initial-pose " + a.initial_pose)
+                           : "waiting for the GPS heading fit (no fit was ready)";
+  }
+
+  void run() {
+    io::CarmenReadOptions ro;
+    ro.lenient = a_.lenient;
+    io::CarmenReader reader(a_.log, ro);
+    pipeline::DriveStreamOptions so;
+    so.sync = pipeline::DriveStreamOptions::Sync::kLatest;
+    so.max_odometry_gap_s = c_.max_odometry_gap_s;
+    pipeline::DriveStream stream(reader, so);
+    bool mounting_from_log = false;
+    loc_.set_mounting(c_.mounting.mounting());
+    const auto t0 = Clock::now();
+    pipeline::DriveEvent event;
+    while (stream.next(&event)) {
+      if (!mounting_from_log && reader.stats().params > 0) loc_.set_mounting(reader.mounting()), mounting_from_log = true;
+      if (auto* s = std::get_if<pipeline::SyncedScan>(&event)) scan(*s);
+      else fix(std::get<pipeline::SyncedFix>(event));
+    }
+    report_.wall_s = seconds_since(t0);
+    report_.log = reader.stats();
+    report_.stream = stream.stats();
+    report_.stats = loc_.stats();
+  }
+
+ private:
+  void start(const Pose2& pose, const Eigen::Matrix3d& cov, const Pose2& odometry) {
+    loc_.initialize(pose, cov, odometry);
+    if (out_.wants_dead_reckoning()) cmp_.dead_reckoning.emplace(pose, odometry);
+    if (out_.wants_map_matching()) cmp_.map_matching.emplace(loc_.matcher(), c_.compare, pose, odometry);
+  }
+
+  void fix(const pipeline::SyncedFix& f) {
+    if (loc_.initialized() || start_) return;
+    if (!gps_.offer(f.fix, f.odometry)) return;
+    const auto& g = gps_.result();
+    start(g.pose, g.covariance, g.odometry);
+    char buf[160];
+    std::snprintf(buf, sizeof(buf), "GPS: %zu fixes over %.1f m of odometry track, fit RMS %.3f m", g.fixes, g.extent_m,
+                  g.rms_m);
+    report_.start = buf;
+  }
+
+  void scan(const pipeline::SyncedScan& s) {
+    if (!loc_.initialized()) {
+      if (!start_) return void(++report_.scans_before_start);
+      start(*start_, localization::initial_covariance(c_.initial_pose), s.odometry);
+    }
+    const auto t0 = Clock::now();
+    const localization::ScanResult r = loc_.process(s.scan, s.odometry);
+    const double ms = 1e3 * seconds_since(t0);
+    if (r.dropped || !r.initialized) return;
+    report_.latency_ms.push_back(ms);
+    report_.work_s += 1e-3 * ms;
+    if (!has_first_) first_time_ = r.timestamp_s, has_first_ = true;
+    report_.log_span_s = r.timestamp_s - first_time_;
+    out_.write(r, ms);
+    if (cmp_.dead_reckoning) out_.write_dead_reckoning(r.timestamp_s, cmp_.dead_reckoning->at(s.odometry));
+    if (cmp_.map_matching) {
+      const auto m = cmp_.map_matching->process(s.odometry, loc_.last_points(), loc_.last_points_usable());
+      out_.write_map_matching(r.timestamp_s, m.pose, m.matched);
+    }
+  }
+
+  const Args& a_;
+  const LocalizerProgramConfig& c_;
+  localization::Localizer& loc_;
+  Outputs& out_;
+  RunReport& report_;
+  GpsStart gps_;
+  std::optional<Pose2> start_;
+  Comparisons cmp_;
+  bool has_first_ = false;
+  double first_time_ = 0.0;
+};
+
+// The map, validated, and the localizer's load-time work; only the header is kept.
+std::unique_ptr<localization::Localizer> load(const std::string& path, const LocalizerProgramConfig& c, Map* header,
+                                              RunReport* report) {
+  const auto t0 = Clock::now();
+  Map map = io::read_map(path);
+  if (map.frames.empty()) throw MapFormatError(path, 0, "frames", "the map has no frames");
+  auto loc = std::make_unique<localization::Localizer>(map, c.localizer);
+  report->map_load_s = seconds_since(t0);
+  report->map_frames = map.frames.size();
+  report->map_points = loc->matcher().point_count();
+  report->georeferenced = map.georeferenced;
+  map.frames.clear();
+  map.frames.shrink_to_fit();
+  *header = std::move(map);
+  return loc;
+}
+
+}  // namespace
+
+int run(int argc, char** argv) {
+  Args a;
+  app::Options opt = make_options(&a);
+  if (!opt.parse(argc, argv)) return 0;
+  LocalizerProgramConfig config;
+  config::ParamSet params = bind(config);
+  params.apply(a.configs, a.sets);
+  if (a.print_config) {
+    std::cout << params.to_yaml("umbra localizer configuration (build/bin/localizer --print-config)");
+    return 0;
+  }
+  RunReport report;
+  report.map_path = a.map;
+  report.log_path = a.log;
+  Map header;
+  std::unique_ptr<localization::Localizer> loc = load(a.map, config, &header, &report);
+  Outputs out(a.out, header, a.log == "-");
+  Replay(a, config, header, *loc, out, report).run();
+  out.close();
+  if (!a.quiet) std::cerr << format_summary(report);
+  return 0;
+}
+
+}  // namespace umbra::localizer

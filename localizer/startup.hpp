@@ -1,0 +1,38 @@
+#pragma once
+// How the localizer program starts: an explicit pose (--initial-pose LAT,LON,HEADING_DEG
+// or --initial-pose-xy X,Y,HEADING_RAD), else the GPS fixes at the start of the drive.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/map.hpp"
+#include "geo/gps_filter.hpp"
+#include "geo/local_frame.hpp"
+#include "localization/initialization.hpp"
+
+namespace umbra::localizer {
+
+/// The explicit start in the map frame, or nullopt when neither option is given.
+/// Throws UsageError for malformed values, both options at once, or --initial-pose
+/// with a map that is not georeferenced.
+std::optional<Pose2> explicit_start(const std::string& initial_pose, const std::string& initial_pose_xy,
+                                    const Map& map);
+
+/// Collects accepted GGA fixes in the map frame until the heading fit is good.
+class GpsStart {
+ public:
+  GpsStart(const Map& map, const geo::GpsFilterConfig& filter, const localization::GpsInitConfig& config);
+  /// Offers one fix with the odometry at its time; true once the start is ready.
+  bool offer(const GpsFix& fix, const Pose2& odometry);
+  const localization::GpsInitResult& result() const { return result_; }
+  std::size_t offered() const { return offered_; }
+
+ private:
+  std::unique_ptr<geo::LocalFrame> frame_;
+  geo::GpsFilterConfig filter_;
+  localization::GpsInitializer init_;
+  localization::GpsInitResult result_;
+  std::size_t offered_ = 0;
+};
+
+}  // namespace umbra::localizer

@@ -1,0 +1,62 @@
+#include "localizer/summary.hpp"
+
+#include <algorithm>
+#include <cstdarg>
+#include <cstdio>
+
+namespace umbra::localizer {
+namespace {
+
+std::string fmt(const char* format, ...) __attribute__((format(printf, 1, 2)));
+std::string fmt(const char* format, ...) {
+  char buf[512];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(buf, sizeof(buf), format, args);
+  va_end(args);
+  return buf;
+}
+
+unsigned long long u(std::uint64_t v) { return static_cast<unsigned long long>(v); }
+
+double share(std::uint64_t part, std::uint64_t whole) {
+  return whole ? 100.0 * static_cast<double>(part) / static_cast<double>(whole) : 0.0;
+}
+
+}  // namespace
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = std::clamp(q, 0.0, 1.0) * static_cast<double>(v.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(pos);
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+std::string format_summary(const RunReport& r) {
+  const auto& s = r.stats;
+  std::string out = "localizer summary\n";
+  out += fmt("  map        %s: %zu frames, %zu points, %s, loaded in %.3f s\n", r.map_path.c_str(), r.map_frames,
+             r.map_points, r.georeferenced ? "georeferenced" : "NOT georeferenced (latitude/longitude written as nan)",
+             r.map_load_s);
+  out += fmt("  log        %s: %llu lines, %llu scans, %llu odometry, %llu GPS; skipped %llu malformed, %llu "
+             "non-increasing time, %llu without odometry\n",
+             r.log_path.c_str(), u(r.log.lines), u(r.log.scans()), u(r.log.odometry), u(r.log.gps), u(r.log.malformed),
+             u(r.log.non_increasing), u(r.stream.dropped_no_odometry));
+  out += fmt("  start      %s; %llu scans before it (no pose)\n", r.start.c_str(), u(r.scans_before_start));
+  out += fmt("  scans      %llu localized: matched %.1f %%, odometry %.1f %%, lost %.1f %%\n", u(s.scans),
+             share(s.matched, s.scans), share(s.odometry, s.scans), share(s.lost, s.scans));
+  out += fmt("  details    %llu not matchable (invalid ranges / too few points), %llu outside the map, %llu gated, "
+             "%llu dropped (time did not advance), %llu recovery searches, %llu re-acquisitions, %llu numerical "
+             "failures\n",
+             u(s.skipped), u(s.outside_map), u(s.gated), u(s.dropped), u(s.searches), u(s.recoveries),
+             u(s.numerical_failures));
+  out += fmt("  latency    median %.3f ms, p99 %.3f ms, max %.3f ms per scan\n", quantile(r.latency_ms, 0.5),
+             quantile(r.latency_ms, 0.99), quantile(r.latency_ms, 1.0));
+  out += fmt("  real time  %.1fx (log %.1f s in %.2f s wall; per-scan work %.3f s)\n",
+             r.wall_s > 0.0 ? r.log_span_s / r.wall_s : 0.0, r.log_span_s, r.wall_s, r.work_s);
+  return out;
+}
+
+}  // namespace umbra::localizer
