@@ -109,7 +109,10 @@ class Replay {
   void start(const Pose2& pose, const Eigen::Matrix3d& cov, const Pose2& odometry) {
     loc_.initialize(pose, cov, odometry);
     if (out_.wants_dead_reckoning()) cmp_.dead_reckoning.emplace(pose, odometry);
-    if (out_.wants_map_matching()) cmp_.map_matching.emplace(loc_.matcher(), c_.compare, pose, odometry);
+    if (!out_.wants_map_matching()) return;
+    localization::MapMatchingOnlyConfig mm = c_.compare;
+    mm.process_model = c_.localizer.process_model;
+    cmp_.map_matching.emplace(loc_.matcher(), mm, pose, odometry);
   }
 
   void fix(const pipeline::SyncedFix& f) {

@@ -23,7 +23,7 @@ namespace umbra::mapper {
 namespace {
 
 struct Args {
-  std::string log, out, poses, tum, picture, trajectory, trajectory_origin;
+  std::string log, out, poses, tum, picture, trajectory, trajectory_origin, dead_reckoning;
   std::vector<std::string> configs, sets;
   bool print_config = false, lenient = false, no_picture = false, quiet = false;
 };
@@ -91,6 +91,8 @@ int run(int argc, char** argv) {
   opt.value("out", "MAP", "map file to write (atomically)", &a.out, true);
   opt.value("poses", "CSV", "also write one row per map frame: timestamp,x,y,heading,latitude,longitude,...", &a.poses);
   opt.value("tum", "FILE", "also write the map frame poses as TUM", &a.tum);
+  opt.value("dead-reckoning", "CSV", "also write the frames' dead-reckoned poses (odometry aligned by the entry GPS)",
+            &a.dead_reckoning);
   opt.value("picture", "PNG", "where to draw the map (default: MAP with .png)", &a.picture);
   opt.flag("no-picture", "do not draw the map", &a.no_picture);
   opt.value("trajectory", "TUM", "build the map from these robot poses instead of optimising (e.g. a survey INS run)",
@@ -146,6 +148,12 @@ int run(int argc, char** argv) {
   io::write_map(a.out, map);
   std::fprintf(stderr, "mapper: wrote %s (%zu frames)\n", a.out.c_str(), map.frames.size());
   if (!a.poses.empty()) io::write_pose_csv(a.poses, frame_pose_table(map)), std::fprintf(stderr, "mapper: wrote %s\n", a.poses.c_str());
+  if (!a.dead_reckoning.empty() && !dead_reckoning.empty()) {
+    Map dr = map;
+    for (std::size_t k = 0; k < dr.frames.size() && k < dead_reckoning.size(); ++k) dr.frames[k].pose = dead_reckoning[k];
+    io::write_pose_csv(a.dead_reckoning, frame_pose_table(dr));
+    std::fprintf(stderr, "mapper: wrote %s\n", a.dead_reckoning.c_str());
+  }
   if (!a.tum.empty()) {
     Trajectory t;
     for (const auto& f : map.frames) t.push_back({f.timestamp_s, f.pose});

@@ -16,6 +16,12 @@ void bind(ParamSet& p, const std::string& prefix, localization::MapMatcherConfig
   const std::string k = prefix + ".";
   p.add(k + "candidate_frames", &c.candidate_frames, {1, 50}, "frames",
         "map frames tried per scan at most, nearest scan centre first");
+  p.add(k + "fuse_frames", &c.fuse_frames, {1, 50}, "frames",
+        "verified matches (against different frames) combined per scan at most");
+  p.add(k + "consistency_translation_m", &c.consistency_translation_m, {0.0, 100.0}, "m",
+        "verified matches of one scan agree when their positions differ by less than this ...");
+  p.add(k + "consistency_rotation_rad", &c.consistency_rotation_rad, {0.0, 3.2}, "rad",
+        "... and their headings by less than this; a match the others contradict is dropped");
   p.add(k + "max_centre_distance_m", &c.max_centre_distance_m, {0.1, 1000.0}, "m",
         "no map frame centre this close to the scan centre: outside the map");
   p.add(k + "min_inlier_ratio", &c.min_inlier_ratio, {0.0, 1.0}, "",
@@ -78,6 +84,15 @@ void bind(ParamSet& p, const std::string& prefix, localization::MapMatchingOnlyC
 
 void bind_fusion(ParamSet& p, const std::string& prefix, localization::LocalizerConfig& c) {
   const std::string k = prefix + ".";
+  p.add_custom(
+      k + "process_model", [&c] { return std::string(localization::to_string(c.process_model)); },
+      [&c](const std::string& text) -> std::string {
+        return localization::parse_process_model(text, &c.process_model)
+                   ? ""
+                   : "'" + text + "' is not one of relative_pose | arc";
+      },
+      "relative_pose | arc", "",
+      "prediction between scans: the odometry's relative pose (eq. 5 for arc-shaped steps), or eq. 5 from ds, dr");
   p.add(k + "measurement_covariance_scale", &c.measurement_covariance_scale, {1e-3, 1e6}, "",
         "the ICP covariance times this is the UKF's measurement noise");
   p.add(k + "map_sigma_translation_m", &c.map_sigma_translation_m, {0.0, 100.0}, "m",

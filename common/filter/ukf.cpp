@@ -95,17 +95,26 @@ UkfPredictResult Ukf::predict(const ProcessModel& model, const Eigen::Matrix3d& 
   return r;
 }
 
-Eigen::Matrix3d process_noise_in_map(const OdometryIncrement& u, const MotionNoiseConfig& noise, double heading_rad) {
+Eigen::Matrix3d rotate_to_map(const Eigen::Matrix3d& covariance, double heading_rad) {
   Eigen::Matrix3d G = Eigen::Matrix3d::Identity();
   const double c = std::cos(heading_rad), s = std::sin(heading_rad);
   G(0, 0) = c, G(0, 1) = -s, G(1, 0) = s, G(1, 1) = c;
-  return symmetric(G * increment_covariance(u, noise) * G.transpose());
+  return symmetric(G * covariance * G.transpose());
+}
+
+Eigen::Matrix3d process_noise_in_map(const OdometryIncrement& u, const MotionNoiseConfig& noise, double heading_rad) {
+  return rotate_to_map(increment_covariance(u, noise), heading_rad);
 }
 
 UkfPredictResult Ukf::predict(const OdometryIncrement& u, const MotionNoiseConfig& noise) {
   // eq. (7): each sigma point moves by eq. (5); the noise is taken at the mean heading.
   const Eigen::Matrix3d q = process_noise_in_map(u, noise, mean_.heading);
   return predict([&u](const Pose2& p) { return filter::predict(p, u); }, q);
+}
+
+UkfPredictResult Ukf::predict(const Pose2& motion, const Eigen::Matrix3d& motion_covariance) {
+  const Eigen::Matrix3d q = rotate_to_map(motion_covariance, mean_.heading);
+  return predict([&motion](const Pose2& p) { return p.compose(motion); }, q);
 }
 
 struct Ukf::Moments {

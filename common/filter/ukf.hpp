@@ -69,6 +69,11 @@ class Ukf {
   /// eq. (7): eq. (5) with the odometry increment. The increment's covariance (in the
   /// vehicle frame at the start of the step) is rotated into the map frame.
   UkfPredictResult predict(const OdometryIncrement& u, const MotionNoiseConfig& noise);
+  /// eq. (7) with the odometry's own relative motion between two readings: each sigma
+  /// point is composed with `motion` (the same as eq. (5) when that motion is an arc,
+  /// i.e. one short wheel-odometry step; exact for longer, composite steps). The
+  /// covariance is in the vehicle frame at the start of the step.
+  UkfPredictResult predict(const Pose2& motion, const Eigen::Matrix3d& motion_covariance);
 
   /// eq. (8): fuses a measured pose with covariance `measurement_noise`, unless its
   /// innovation is beyond the gate.
@@ -88,5 +93,7 @@ class Ukf {
 /// The process noise of one odometry increment in the map frame, for a vehicle at
 /// heading `heading_rad`: G C G^T with G = diag(R(heading), 1).
 Eigen::Matrix3d process_noise_in_map(const OdometryIncrement& u, const MotionNoiseConfig& noise, double heading_rad);
+/// A covariance of (x, y, heading) in a vehicle frame at `heading_rad`, in the map frame.
+Eigen::Matrix3d rotate_to_map(const Eigen::Matrix3d& covariance, double heading_rad);
 
 }  // namespace umbra::filter

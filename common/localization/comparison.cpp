@@ -7,7 +7,7 @@ MapMatchingOnly::MapMatchingOnly(const MapMatcher& matcher, const MapMatchingOnl
     : matcher_(matcher), config_(config), pose_(start), odometry_(start_odometry) {}
 
 MapMatchingStep MapMatchingOnly::process(const Pose2& odometry, const ScanPoints& points, bool usable) {
-  pose_ = filter::predict(pose_, filter::increment_between(odometry_, odometry));  // eq. (5)
+  pose_ = predict_pose(config_.process_model, pose_, odometry_, odometry);  // eq. (5)
   odometry_ = odometry;
   MapMatchingStep step;
   if (usable) {

@@ -3,11 +3,12 @@
 // localizer:
 //  - dead reckoning: the start pose moved by the odometry alone;
 //  - map matching without the UKF: each scan predicted from the previous estimate by
-//    eq. (5), matched to the map, and replaced by the raw eq. (6) pose when the match
+//    eq. (5) (the localizer's process model), matched to the map, and replaced by the raw eq. (6) pose when the match
 //    verifies (else the prediction stands: odometry fallback).
 #include "core/pose2.hpp"
 #include "filter/motion_model.hpp"
 #include "localization/map_matcher.hpp"
+#include "localization/process_model.hpp"
 
 namespace umbra::localization {
 
@@ -22,6 +23,7 @@ class DeadReckoning {
 };
 
 struct MapMatchingOnlyConfig {
+  ProcessModel process_model = ProcessModel::kRelativePose;  ///< set to the localizer's
   /// ICP prior 1-sigma about the prediction (each step starts from the last match).
   double prior_sigma_translation_m = 0.3;
   double prior_sigma_rotation_rad = 0.05;

@@ -40,16 +40,16 @@ void Localizer::initialize(const Pose2& pose, const Eigen::Matrix3d& covariance,
 }
 
 void Localizer::predict(const Pose2& odometry) {
-  // eq. (5) / (7): the increment between the odometry readings of consecutive scans.
-  const filter::OdometryIncrement u = filter::increment_between(last_odometry_, odometry);
+  // eq. (5) / (7) on the odometry between the readings of consecutive scans.
+  const Pose2 from = last_odometry_;
   last_odometry_ = odometry;
-  if (ukf_.predict(u, config_.motion).ok) return;
-  // The covariance lost its Cholesky factor: move the mean by eq. (5), rebuild the
+  if (predict_filter(config_.process_model, &ukf_, from, odometry, config_.motion).ok) return;
+  // The covariance lost its Cholesky factor: move the mean alone, rebuild the
   // covariance from its diagonal plus the process noise.
   ++stats_.numerical_failures;
-  const Pose2 mean = filter::predict(ukf_.mean(), u);
+  const Pose2 mean = predict_pose(config_.process_model, ukf_.mean(), from, odometry);
   Eigen::Matrix3d cov = ukf_.covariance().diagonal().cwiseAbs().asDiagonal();
-  cov += filter::process_noise_in_map(u, config_.motion, ukf_.mean().heading);
+  cov += filter::process_noise_in_map(filter::increment_between(from, odometry), config_.motion, ukf_.mean().heading);
   ukf_.reset(mean, cov);
 }
 
@@ -63,7 +63,9 @@ Eigen::Matrix3d Localizer::measurement_noise(const MapMatch& m) const {
   if (m.verified) {
     const double t2 = config_.map_sigma_translation_m * config_.map_sigma_translation_m;
     const Eigen::Matrix3d floor = Eigen::Vector3d(t2, t2, config_.map_sigma_rotation_rad * config_.map_sigma_rotation_rad).asDiagonal();
-    return config_.measurement_covariance_scale * m.covariance + matcher_->frame_covariance(m.frame_index) + floor;
+    // The frames' pose errors are independent: a combination of k frames divides them by k.
+    const double k = std::max(1, m.frames_fused);
+    return config_.measurement_covariance_scale * m.covariance + (m.frame_covariance + floor) / k;
   }
   const double t2 = config_.untrusted_sigma_m * config_.untrusted_sigma_m;
   return Eigen::Vector3d(t2, t2, config_.untrusted_sigma_rad * config_.untrusted_sigma_rad).asDiagonal();

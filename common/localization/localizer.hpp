@@ -22,6 +22,7 @@
 #include "filter/motion_model.hpp"
 #include "filter/ukf.hpp"
 #include "localization/map_matcher.hpp"
+#include "localization/process_model.hpp"
 #include "localization/recovery.hpp"
 #include "scan/preprocess.hpp"
 
@@ -33,6 +34,7 @@ const char* to_string(LocalizationStatus status);
 
 struct LocalizerConfig {
   scan::PreprocessConfig scan;  ///< the mapper's preprocessing, same defaults
+  ProcessModel process_model = ProcessModel::kRelativePose;  ///< see process_model.hpp
   filter::MotionNoiseConfig motion;
   filter::UkfConfig ukf;
   MapMatcherConfig matcher;

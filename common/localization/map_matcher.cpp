@@ -66,6 +66,8 @@ MapMatch MapMatcher::match_frame(int frame, const ScanPoints& scan, const regist
   m.covariance = covariance_in_parent(ref, m.icp.covariance);
   m.inliers = static_cast<int>(std::lround(m.icp.inlier_ratio * static_cast<double>(scan.size())));
   m.verified = m.attempted && m.icp.trusted && m.icp.inlier_ratio >= min_inlier_ratio;
+  m.frames_fused = m.verified ? 1 : 0;
+  m.frame_covariance = frame_covariance(frame);
   return m;
 }
 
@@ -74,15 +76,69 @@ MapMatch MapMatcher::match(const ScanPoints& scan, const std::vector<FrameCandid
   MapMatch best;
   best.pose = prior.guess;
   if (scan.empty()) return best;
+  std::vector<MapMatch> verified;
   int tried = 0;
   for (const FrameCandidate& c : candidates) {
     MapMatch m = match_frame(c.index, scan, prior, config_.min_inlier_ratio);
-    m.frames_tried = ++tried;
-    if (m.verified) return m;
-    if (!best.attempted || m.icp.inlier_ratio > best.icp.inlier_ratio) best = m;
-    best.frames_tried = tried;
+    ++tried;
+    if (m.verified) {
+      verified.push_back(std::move(m));
+      if (static_cast<int>(verified.size()) >= config_.fuse_frames) break;
+    } else if (!best.attempted || m.icp.inlier_ratio > best.icp.inlier_ratio) {
+      best = std::move(m);
+    }
   }
-  return best;
+  MapMatch out = verified.empty() ? best : combine_matches(verified, prior.guess, config_);
+  out.frames_tried = tried;
+  return out;
+}
+
+namespace {
+
+bool agree(const MapMatch& a, const MapMatch& b, const MapMatcherConfig& c) {
+  return translation_distance(a.pose, b.pose) <= c.consistency_translation_m &&
+         heading_distance(a.pose, b.pose) <= c.consistency_rotation_rad;
+}
+
+}  // namespace
+
+MapMatch combine_matches(const std::vector<MapMatch>& verified, const Pose2& predicted, const MapMatcherConfig& config) {
+  if (verified.empty()) return MapMatch{};
+  // The member most others agree with (ties: the one explaining more of the scan).
+  std::size_t ref = 0;
+  int ref_votes = -1;
+  for (std::size_t i = 0; i < verified.size(); ++i) {
+    int votes = 0;
+    for (std::size_t j = 0; j < verified.size(); ++j) votes += j != i && agree(verified[i], verified[j], config);
+    if (votes > ref_votes || (votes == ref_votes && verified[i].icp.inlier_ratio > verified[ref].icp.inlier_ratio))
+      ref = i, ref_votes = votes;
+  }
+  MapMatch out = verified[ref];
+  const Pose2 origin = out.pose;
+  // Mean of the agreeing members about the reference, weighted by the share of the scan
+  // each explains. Scalar weights keep the mean between the members: with matrix
+  // (inverse covariance) weights, near-degenerate members (a corridor) can place it
+  // metres away along the weak direction.
+  Eigen::Matrix3d cov_sum = Eigen::Matrix3d::Zero(), frame_sum = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double weight = 0.0;
+  int used = 0;
+  for (std::size_t j = 0; j < verified.size(); ++j) {
+    const MapMatch& m = verified[j];
+    if (j != ref && !agree(verified[ref], m, config)) continue;
+    const double w = std::max(1e-6, m.icp.inlier_ratio);
+    sum += w * Eigen::Vector3d(m.pose.x - origin.x, m.pose.y - origin.y, angle_diff(m.pose.heading, origin.heading));
+    weight += w, cov_sum += m.covariance, frame_sum += m.frame_covariance;
+    ++used;
+  }
+  const Eigen::Vector3d d = sum / weight;
+  out.pose = Pose2(origin.x + d.x(), origin.y + d.y(), wrap_angle(origin.heading + d.z()));
+  out.correction = predicted.between(out.pose);
+  out.covariance = cov_sum / used;  // the members share the current scan's noise
+  out.frame_covariance = frame_sum / used;
+  out.frames_fused = used;
+  out.frames_rejected = static_cast<int>(verified.size()) - used;
+  return out;
 }
 
 MapMatch MapMatcher::match(const ScanPoints& scan, const Pose2& predicted,

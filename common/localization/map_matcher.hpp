@@ -9,7 +9,10 @@
 // from the identity, and lets every map frame keep one search tree built at load time.
 // The reference is the frame whose scan centre is nearest (frame_index.hpp); when the
 // match does not verify (ICP untrusted, or too little of the scan explained), the next
-// nearest frames are tried.
+// nearest frames are tried. Up to fuse_frames verified matches of the same scan (against
+// different frames) are combined: the ones that agree with each other are averaged,
+// so one frame's pose error or one wrong ICP minimum weighs
+// less, and a match the others contradict is dropped.
 #include <Eigen/Core>
 #include <cstdint>
 #include <vector>
@@ -22,7 +25,11 @@ namespace umbra::localization {
 
 struct MapMatcherConfig {
   registration::IcpConfig icp;     ///< the mapper's robust ICP, same defaults
-  int candidate_frames = 3;        ///< frames tried at most per scan, nearest first
+  int candidate_frames = 5;        ///< frames tried at most per scan, nearest first
+  int fuse_frames = 3;             ///< verified matches combined per scan at most
+  /// Verified matches of one scan agree when their poses differ by less than this.
+  double consistency_translation_m = 0.2;
+  double consistency_rotation_rad = 0.035;
   double max_centre_distance_m = 15.0;  ///< no frame centre this close: outside the map
   double min_inlier_ratio = 0.3;   ///< a match explaining less of the scan is not verified
   /// The ICP prior comes from the predicted covariance, kept within these bounds: a
@@ -37,11 +44,17 @@ struct MapMatcherConfig {
 struct MapMatch {
   bool attempted = false;  ///< a frame was in reach and the scan had points
   bool verified = false;   ///< ICP trusted and min_inlier_ratio reached
-  int frame_index = -1;    ///< into the map's frames (-1: none)
+  int frame_index = -1;    ///< into the map's frames (-1: none); the reference of a combination
   std::uint32_t frame_id = 0;
   int frames_tried = 0;
+  int frames_fused = 0;    ///< verified matches combined into pose (0 when not verified)
+  int frames_rejected = 0;  ///< verified matches dropped for disagreeing with the others
+  /// Mean map covariance of the combined frames' poses (map frame).
+  Eigen::Matrix3d frame_covariance = Eigen::Matrix3d::Zero();
   Pose2 pose;  ///< eq. (6), map frame
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();  ///< of pose, map frame
+  /// ICP covariance of pose, map frame (of a combination: the mean of its members',
+  /// as they share the current scan's noise).
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
   Pose2 correction;       ///< (tx, ty, tr): the match seen from the predicted pose
   int inliers = 0;        ///< final pairs within the ICP inlier distance
   registration::IcpResult icp;
@@ -68,9 +81,10 @@ class MapMatcher {
   /// The ICP prior for a prediction with covariance `predicted_covariance` (bounded).
   registration::IcpPrior prior(const Pose2& predicted, const Eigen::Matrix3d& predicted_covariance) const;
 
-  /// Matches against the candidates in order until one verifies; else returns the one
-  /// that explained most of the scan (not verified). `attempted` is false when no
-  /// frame is in reach or the scan is empty.
+  /// Matches against the candidates in order until fuse_frames verify, and combines
+  /// those (see above); with none verified, returns the match that explained most of
+  /// the scan (not verified). `attempted` is false when no frame is in reach or the
+  /// scan is empty.
   MapMatch match(const ScanPoints& scan, const Pose2& predicted, const Eigen::Matrix3d& predicted_covariance) const;
   MapMatch match(const ScanPoints& scan, const std::vector<FrameCandidate>& candidates,
                  const registration::IcpPrior& prior) const;
@@ -89,6 +103,12 @@ class MapMatcher {
   FrameIndex index_;
   std::size_t points_ = 0;
 };
+
+/// Combines verified matches of one scan: the largest group agreeing with one member
+/// (ties: the higher inlier ratio) is averaged about that member, each weighted by the
+/// share of the scan it explains. `config` gives the agreement tolerances.
+/// `predicted` is the pose the corrections are relative to.
+MapMatch combine_matches(const std::vector<MapMatch>& verified, const Pose2& predicted, const MapMatcherConfig& config);
 
 /// Covariance of (x, y, heading) of a pose given in the frame `frame`, expressed in the
 /// parent frame: G C G^T with G = diag(R(frame.heading), 1).

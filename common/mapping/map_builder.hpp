@@ -64,7 +64,7 @@ struct LoopClosureConfig {
   double refine_sigma_translation_m = 0.2;  ///< ICP prediction sigma after the correlative search
   double refine_sigma_rotation_deg = 1.5;
   double min_inlier_ratio = 0.5;   ///< verification of a loop match
-  double reoptimise_correction_m = 0.05;  ///< re-optimise when a closure moves the frame more
+  double reoptimise_correction_m = 0.2;   ///< re-optimise when a closure moves the frame more
   /// A closure that would move the estimate by more than this is held until closures
   /// of other frames agree on the same correction (a single match can alias along a
   /// repetitive facade; several consecutive ones rarely alias the same way).

@@ -13,8 +13,8 @@
 namespace umbra::registration {
 
 struct CorrelativeConfig {
-  double resolution_m = 0.10;     ///< finest translation step and grid cell
-  double sigma_m = 0.15;          ///< likelihood field blur
+  double resolution_m = 0.20;     ///< finest translation step and grid cell (ICP refines)
+  double sigma_m = 0.20;          ///< likelihood field blur
   int levels = 5;                 ///< pyramid levels (block of 2^(levels-1) cells at the top)
   double max_source_range_m = 40.0;  ///< farther source points are left out (they set the angular step)
   int max_source_points = 200;    ///< the source is thinned evenly to at most this many points

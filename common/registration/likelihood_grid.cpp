@@ -10,43 +10,48 @@ LikelihoodGrid::LikelihoodGrid(const std::vector<Eigen::Vector2d>& points, const
     : resolution_(resolution_m), origin_(min) {
   width_ = std::max(1, static_cast<int>(std::ceil((max.x() - min.x()) / resolution_m)) + 1);
   height_ = std::max(1, static_cast<int>(std::ceil((max.y() - min.y()) / resolution_m)) + 1);
-  const std::size_t n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+  const std::size_t w = static_cast<std::size_t>(width_);
+  const std::size_t n = w * static_cast<std::size_t>(height_);
   std::vector<float> base(n, 0.0f);
   const int reach = std::max(1, static_cast<int>(std::ceil(3.0 * sigma_m / resolution_m)));
-  const double inv2s2 = 1.0 / (2.0 * sigma_m * sigma_m);
+  // exp(-d^2 / 2 sigma^2) tabulated over d^2 in cell units, out to the stamp's corner.
+  const double max_d2 = 2.0 * (reach + 1.0) * (reach + 1.0);
+  constexpr int kBins = 2048;
+  std::vector<float> table(kBins + 1);
+  const double cell2 = resolution_m * resolution_m / (2.0 * sigma_m * sigma_m);
+  for (int b = 0; b <= kBins; ++b) table[static_cast<std::size_t>(b)] = static_cast<float>(std::exp(-cell2 * max_d2 * b / kBins));
+  const double to_bin = kBins / max_d2;
   for (const auto& p : points) {
-    const Eigen::Vector2i c = cell(p);
-    for (int dy = -reach; dy <= reach; ++dy) {
-      const int y = c.y() + dy;
-      if (y < 0 || y >= height_) continue;
-      for (int dx = -reach; dx <= reach; ++dx) {
-        const int x = c.x() + dx;
-        if (x < 0 || x >= width_) continue;
-        const Eigen::Vector2d centre = origin_ + resolution_m * Eigen::Vector2d(x, y);
-        const float v = static_cast<float>(std::exp(-(centre - p).squaredNorm() * inv2s2));
-        float& cellv = base[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)];
-        cellv = std::max(cellv, v);
+    const double fx = (p.x() - origin_.x()) / resolution_m, fy = (p.y() - origin_.y()) / resolution_m;
+    const int cx = static_cast<int>(std::lround(fx)), cy = static_cast<int>(std::lround(fy));
+    for (int y = std::max(0, cy - reach); y <= std::min(height_ - 1, cy + reach); ++y) {
+      const double dy = y - fy;
+      float* row = &base[static_cast<std::size_t>(y) * w];
+      for (int x = std::max(0, cx - reach); x <= std::min(width_ - 1, cx + reach); ++x) {
+        const double dx = x - fx;
+        const double f = std::min<double>(kBins, (dx * dx + dy * dy) * to_bin);
+        const std::size_t b = std::min<std::size_t>(kBins - 1, static_cast<std::size_t>(f));
+        const float u = static_cast<float>(f - static_cast<double>(b));
+        const float v = table[b] + u * (table[b + 1] - table[b]);
+        row[x] = std::max(row[x], v);
       }
     }
   }
   level_.push_back(std::move(base));
-  // Level l: maximum over the 2^l x 2^l block whose lower-left cell is (x, y),
-  // from two 2^(l-1) blocks of level l-1 in each direction.
+  // Level l: maximum over the 2^l x 2^l block whose lower-left cell is (x, y): the
+  // maximum of level l-1 at x and x + 2^(l-1), then likewise in y (separable).
+  std::vector<float> tmp(n);
   for (int l = 1; l < levels; ++l) {
-    const int half = 1 << (l - 1);
+    const std::size_t half = static_cast<std::size_t>(1) << (l - 1);
     const auto& prev = level_.back();
-    std::vector<float> next(n, 0.0f);
-    for (int y = 0; y < height_; ++y)
-      for (int x = 0; x < width_; ++x) {
-        float m = 0.0f;
-        for (int dy = 0; dy <= half; dy += half)
-          for (int dx = 0; dx <= half; dx += half) {
-            const int xx = x + dx, yy = y + dy;
-            if (xx < width_ && yy < height_)
-              m = std::max(m, prev[static_cast<std::size_t>(yy) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(xx)]);
-          }
-        next[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)] = m;
-      }
+    for (std::size_t y = 0; y < static_cast<std::size_t>(height_); ++y)
+      for (std::size_t x = 0; x < w; ++x)
+        tmp[y * w + x] = x + half < w ? std::max(prev[y * w + x], prev[y * w + x + half]) : prev[y * w + x];
+    std::vector<float> next(n);
+    for (std::size_t y = 0; y < static_cast<std::size_t>(height_); ++y)
+      for (std::size_t x = 0; x < w; ++x)
+        next[y * w + x] = y + half < static_cast<std::size_t>(height_) ? std::max(tmp[y * w + x], tmp[(y + half) * w + x])
+                                                                       : tmp[y * w + x];
     level_.push_back(std::move(next));
   }
 }

@@ -18,8 +18,8 @@ TEST(LikelihoodGrid, PeaksAtPointsAndPyramidBoundsBlocks) {
   const std::vector<Eigen::Vector2d> pts = {{1.0, 1.0}, {2.0, 0.5}};
   const LikelihoodGrid g(pts, {0.0, 0.0}, {3.0, 2.0}, 0.1, 0.1, 4);
   const Eigen::Vector2i c = g.cell({1.0, 1.0});
-  EXPECT_NEAR(g.at(0, c.x(), c.y()), 1.0, 1e-6);
-  EXPECT_NEAR(g.at(0, c.x() + 1, c.y()), std::exp(-0.5), 1e-6);  // one cell = one sigma away
+  EXPECT_NEAR(g.at(0, c.x(), c.y()), 1.0, 1e-4);
+  EXPECT_NEAR(g.at(0, c.x() + 1, c.y()), std::exp(-0.5), 1e-4);  // one cell = one sigma away (tabulated)
   EXPECT_FLOAT_EQ(g.at(0, -1, 0), 0.0f);
   // Every level-l cell is the maximum of the 2^l x 2^l block of level 0 it starts.
   for (int l = 1; l < g.levels(); ++l)
@@ -56,6 +56,7 @@ TEST(CorrelativeMatcher, BranchAndBoundEqualsExhaustiveSearch) {
   SearchWindow w;
   w.translation_m = 0.8, w.rotation_rad = deg_to_rad(3.0);
   CorrelativeConfig fast;
+  fast.resolution_m = 0.05;  // a window of many cells, so pruning has something to prune
   CorrelativeConfig flat = fast;
   flat.levels = 1;  // no pyramid: every candidate scored at full resolution
   const CorrelativeResult a = correlative_match(ref, src, truth * Pose2(0.3, 0.2, 0.02), w, fast);

@@ -1,0 +1,129 @@
+// End to end on a synthetic city block with exact answers: the vehicle drives twice
+// around an inner building, odometry has a scale error and a turn bias, GPS is only at
+// the entry and the exit. The map must recover the true frame poses.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "mapping/map_builder.hpp"
+#include "scan/preprocess.hpp"
+#include "support/synthetic_world.hpp"
+
+namespace umbra::mapping {
+namespace {
+
+using umbra::testing::World;
+
+World city_block() {
+  World w;
+  w.add_box(-20, -20, 100, 70);  // outer walls
+  w.add_box(20, 20, 60, 30);     // the block the drive goes around
+  // Structure along the street so no stretch is a featureless corridor.
+  for (int k = 0; k < 9; ++k) {
+    const double x = -10 + 12.0 * k;
+    w.add_box(x, -20, x + 3, -17 + (k % 3));
+    w.add_box(x + 5, 67 - (k % 2), x + 7, 70);
+  }
+  for (int k = 0; k < 5; ++k) w.circles.push_back({{25.0 + 7.0 * k, 15.0}, 0.4});
+  for (int k = 0; k < 4; ++k) w.add_box(-20, 5.0 + 12.0 * k, -17.5, 8.0 + 12.0 * k);
+  for (int k = 0; k < 4; ++k) w.add_box(97, 2.0 + 13.0 * k, 100, 5.0 + 11.0 * k);
+  return w;
+}
+
+// Truth: twice around the rectangle (10,10)-(70,10)-(70,40)-(10,40), a pose every 1 m,
+// turning on the spot in 30 degree steps at the corners.
+std::vector<Pose2> truth_path() {
+  const std::vector<Eigen::Vector2d> corners = {{10, 10}, {70, 10}, {70, 40}, {10, 40}};
+  std::vector<Pose2> out;
+  double heading = 0.0;
+  for (int lap = 0; lap < 2; ++lap)
+    for (int c = 0; c < 4; ++c) {
+      const Eigen::Vector2d a = corners[static_cast<std::size_t>(c)], b = corners[static_cast<std::size_t>((c + 1) % 4)];
+      const int steps = static_cast<int>((b - a).norm());
+      for (int s = 0; s < steps; ++s) out.emplace_back(a.x() + (b - a).x() * s / steps, a.y() + (b - a).y() * s / steps, heading);
+      for (int t = 0; t < 3; ++t) out.emplace_back(b.x(), b.y(), heading = wrap_angle(heading + kPi / 6));
+    }
+  return out;
+}
+
+struct SyntheticDrive {
+  std::vector<KeyFrame> frames;
+  std::vector<GpsObservation> gps;
+  std::vector<Pose2> truth;
+};
+
+SyntheticDrive make_drive(bool with_gps) {
+  const World world = city_block();
+  SyntheticDrive d;
+  d.truth = truth_path();
+  std::mt19937 rng(17);
+  std::normal_distribution<double> n(0.0, 1.0);
+  umbra::testing::LaserSpec laser;
+  laser.range_noise_m = 0.01;
+  Pose2 odometry;  // 2 % scale error, 1 degree per 10 m turn bias, small noise
+  for (std::size_t k = 0; k < d.truth.size(); ++k) {
+    if (k > 0) {
+      const Pose2 step = d.truth[k - 1].between(d.truth[k]);
+      const double len = std::hypot(step.x, step.y);
+      odometry = odometry * Pose2(1.02 * step.x + 0.005 * n(rng), 1.02 * step.y + 0.005 * n(rng),
+                                  step.heading + deg_to_rad(0.1) * len + 0.001 * n(rng));
+    }
+    const double t = 100.0 + static_cast<double>(k);
+    const LaserScan scan = umbra::testing::make_scan(world, d.truth[k], laser, static_cast<unsigned>(k + 1));
+    d.frames.push_back({t, odometry, scan::preprocess(scan, SensorMounting{}, scan::PreprocessConfig{}).points});
+    const bool entry = k < 12, exit = k + 12 >= d.truth.size();
+    if (with_gps && (entry || exit)) {
+      GpsObservation g;
+      g.timestamp_s = t;
+      g.odometry = odometry;
+      g.position_m = d.truth[k].translation() + Eigen::Vector2d(0.02 * n(rng), 0.02 * n(rng));
+      g.covariance = Eigen::Matrix2d::Identity() * 0.02 * 0.02;
+      d.gps.push_back(g);
+    }
+  }
+  return d;
+}
+
+double rmse(const std::vector<Pose2>& a, const std::vector<Pose2>& b) {
+  double s = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) s += std::pow(translation_distance(a[k], b[k]), 2);
+  return std::sqrt(s / static_cast<double>(a.size()));
+}
+
+TEST(MapBuilder, RecoversTheTruePosesOfAGeoreferencedLoop) {
+  const SyntheticDrive d = make_drive(true);
+  const MappingResult r = build_map(d.frames, d.gps, MappingConfig{});
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_TRUE(r.georeferenced);
+  EXPECT_GT(rmse(r.initial_poses, d.truth), 2.0);  // dead reckoning is far off ...
+  EXPECT_LT(rmse(r.poses, d.truth), 0.05);         // ... the map within 5 cm RMS
+  double worst_heading = 0.0;
+  for (std::size_t k = 0; k < d.truth.size(); ++k) worst_heading = std::max(worst_heading, heading_distance(r.poses[k], d.truth[k]));
+  EXPECT_LT(rad_to_deg(worst_heading), 0.5);
+  EXPECT_GT(r.loops.kept, 0u);  // the second lap closed onto the first
+  EXPECT_TRUE(r.final_solve.converged);
+  EXPECT_LE(r.final_solve.rounds, 5);
+  ASSERT_EQ(r.covariances.size(), d.truth.size());
+  for (const auto& c : r.covariances) EXPECT_GE(c.diagonal().minCoeff(), 0.0);
+}
+
+TEST(MapBuilder, WithoutGpsTheMapIsInTheOdometryFrameFromTheFirstPose) {
+  const SyntheticDrive d = make_drive(false);
+  const MappingResult r = build_map(d.frames, d.gps, MappingConfig{});
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_FALSE(r.georeferenced);
+  EXPECT_LT(translation_distance(r.poses.front(), d.frames.front().odometry), 1e-6);  // first pose held
+  // The shape is right: truth seen from the first pose.
+  std::vector<Pose2> truth_from_first;
+  for (const auto& p : d.truth) truth_from_first.push_back(d.truth.front().between(p));
+  EXPECT_LT(rmse(r.poses, truth_from_first), 0.10);
+}
+
+TEST(MapBuilder, TooFewFramesIsAnErrorNotACrash) {
+  const MappingResult r = build_map({}, {}, MappingConfig{});
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("at least 2 frames"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace umbra::mapping
