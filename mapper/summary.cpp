@@ -41,8 +41,9 @@ std::string format_summary(const CollectedDrive& d, const mapping::MappingResult
            r->outliers_dropped);
   s += fmt("  loop seeds %zu correlative searches, %zu found a match; %zu large closures never confirmed\n",
            r->correlative_searches, r->correlative_found, r->loops_unconfirmed);
-  s += fmt("  anchors    %zu GPS fixes used (%zu not near a frame), %zu pose priors, %zu GPS relative constraints\n",
-           r->gps.fixes_used, r->gps.fixes_unmatched, r->gps.pose_priors, r->gps.relative);
+  s += fmt("  anchors    %zu GPS fixes used (%zu not near a frame, %zu rejected as multipath), %zu pose priors, "
+           "%zu GPS relative constraints\n",
+           r->gps.fixes_used, r->gps.fixes_unmatched, r->gps_outliers, r->gps.pose_priors, r->gps.relative);
   s += fmt("  weights    registration covariances x%.3g, odometry covariances x%.3g (after calibration)\n",
            r->registration_scale, r->odometry_scale);
   const auto& f = r->final_solve;

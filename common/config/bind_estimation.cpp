@@ -85,6 +85,10 @@ void bind(ParamSet& p, const std::string& prefix, mapping::GpsAnchorConfig& c) {
   p.add(k + "window_gap_s", &c.window_gap_s, {0.0, 1e6}, "s", "fixes further apart start a new GPS window");
   p.add(k + "min_window_extent_m", &c.min_window_extent_m, {0.0, 1000.0}, "m",
         "a window must span this much travel to give a heading");
+  p.add(k + "outlier_sigmas", &c.outlier_sigmas, {1.0, 1000.0}, "sigma",
+        "fixes farther than this from their window's rigid fit to the odometry track are multipath");
+  p.add(k + "min_outlier_m", &c.min_outlier_m, {0.0, 1000.0}, "m", "... and farther than this");
+  p.add(k + "robust_scale", &c.robust_scale, {0.01, 1000.0}, "sigma", "Cauchy kernel on the GPS constraints");
 }
 
 void bind(ParamSet& p, const std::string& prefix, mapping::FrameSelectionConfig& c) {

@@ -39,6 +39,10 @@ void bind(ParamSet& p, const std::string& prefix, localization::MapMatcherConfig
 void bind(ParamSet& p, const std::string& prefix, localization::RecoveryConfig& c) {
   const std::string k = prefix + ".";
   config::bind(p, k + "correlative", c.correlative);
+  p.add(k + "cloud_cell_m", &c.cloud_cell_m, {0.01, 10.0}, "m",
+        "the map's points are thinned to one per cell for the search");
+  p.add(k + "min_reference_points", &c.min_reference_points, {1, 1000000}, "points",
+        "fewer map points around the prediction: no search on this scan");
   p.add(k + "start_translation_m", &c.start_translation_m, {0.01, 1000.0}, "m",
         "first search window, +- about the dead-reckoned prediction");
   p.add(k + "start_rotation_rad", &c.start_rotation_rad, {0.001, 3.2}, "rad", "first rotation window, +-");
@@ -52,6 +56,11 @@ void bind(ParamSet& p, const std::string& prefix, localization::RecoveryConfig& 
   p.add(k + "refine_sigma_rotation_rad", &c.refine_sigma_rotation_rad, {0.0001, 3.2}, "rad", "... and its rotation");
   p.add(k + "min_inlier_ratio", &c.min_inlier_ratio, {0.0, 1.0}, "",
         "a re-acquisition must explain this much of the scan (with ICP trusted)");
+  p.add(k + "min_agreeing_frames", &c.min_agreeing_frames, {1, 50}, "frames",
+        "verified map frames that must agree on a re-acquisition (fewer when fewer are in reach)");
+  p.add(k + "max_sigma_translation_m", &c.max_sigma_translation_m, {0.001, 100.0}, "m",
+        "a re-acquired pose must be this well constrained (ICP 1-sigma) in every direction ...");
+  p.add(k + "max_sigma_rotation_rad", &c.max_sigma_rotation_rad, {0.0001, 3.2}, "rad", "... and in heading");
 }
 
 void bind(ParamSet& p, const std::string& prefix, localization::GpsInitConfig& c) {
@@ -106,6 +115,8 @@ void bind_fusion(ParamSet& p, const std::string& prefix, localization::Localizer
   p.add(k + "lost_sigma_m", &c.lost_sigma_m, {0.01, 1e6}, "m", "position 1-sigma above this: lost");
   p.add(k + "max_invalid_beam_ratio", &c.max_invalid_beam_ratio, {0.0, 1.0}, "",
         "scans with a larger share of NaN / invalid ranges are not matched (the filter only predicts)");
+  p.add(k + "confirm_scans", &c.confirm_scans, {1, 1000}, "scans",
+        "matchable scans that must each verify after a re-acquisition jump before the status is matched");
   p.add(k + "min_scan_points", &c.min_scan_points, {1, 100000}, "points",
         "scans with fewer preprocessed points are not matched");
 }

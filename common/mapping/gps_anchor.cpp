@@ -44,6 +44,71 @@ GpsAlignment align_odometry(const std::vector<GpsObservation>& gps, const GpsWin
   return out;
 }
 
+namespace {
+
+// The rigid motion (odometry -> map) taking two antenna positions onto two fixes.
+bool two_point_transform(const Eigen::Vector2d& a0, const Eigen::Vector2d& a1, const Eigen::Vector2d& b0,
+                         const Eigen::Vector2d& b1, Pose2* t) {
+  const Eigen::Vector2d da = a1 - a0, db = b1 - b0;
+  if (da.norm() < 1e-6 || db.norm() < 1e-6) return false;
+  const double rot = std::atan2(db.y(), db.x()) - std::atan2(da.y(), da.x());
+  const Pose2 r(0.0, 0.0, rot);
+  const Eigen::Vector2d shift = b0 - r.rotate(a0);
+  *t = Pose2(shift.x(), shift.y(), wrap_angle(rot));
+  return true;
+}
+
+}  // namespace
+
+std::vector<GpsObservation> reject_gps_outliers(const std::vector<GpsObservation>& gps, const GpsAnchorConfig& config,
+                                                std::size_t* rejected) {
+  std::vector<GpsObservation> out;
+  *rejected = 0;
+  for (const GpsWindow& w : split_windows(gps, config.window_gap_s)) {
+    std::vector<Eigen::Vector2d> antenna;
+    std::vector<double> gate;
+    for (std::size_t k = w.begin; k < w.end; ++k) {
+      antenna.push_back(gps[k].odometry.transform(config.antenna_in_robot_m));
+      const double sigma = std::sqrt(std::max(gps[k].covariance(0, 0), gps[k].covariance(1, 1)));
+      gate.push_back(std::max(config.outlier_sigmas * sigma, config.min_outlier_m));
+    }
+    const std::size_t n = antenna.size();
+    // Exhaustive RANSAC over pairs far enough apart to fix the rotation (windows are small).
+    std::vector<bool> best(n, true);
+    std::size_t best_count = 0;
+    bool found = false;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j) {
+        if ((antenna[j] - antenna[i]).norm() < config.min_window_extent_m) continue;
+        Pose2 t;
+        if (!two_point_transform(antenna[i], antenna[j], gps[w.begin + i].position_m, gps[w.begin + j].position_m, &t))
+          continue;
+        std::vector<bool> in(n);
+        std::size_t count = 0;
+        for (std::size_t k = 0; k < n; ++k)
+          count += in[k] = (t.transform(antenna[k]) - gps[w.begin + k].position_m).norm() <= gate[k];
+        if (count > best_count) best_count = count, best = in, found = true;
+      }
+    // Too short a window to test rotation: the fixes must at least agree in translation.
+    if (!found && n > 1) {
+      for (std::size_t i = 0; i < n; ++i) {
+        std::vector<bool> in(n);
+        std::size_t count = 0;
+        const Eigen::Vector2d shift = gps[w.begin + i].position_m - antenna[i];
+        for (std::size_t k = 0; k < n; ++k)
+          count += in[k] = (antenna[k] + shift - gps[w.begin + k].position_m).norm() <= gate[k] + (antenna[k] - antenna[i]).norm();
+        if (count > best_count) best_count = count, best = in;
+      }
+    }
+    // A window that cannot muster two agreeing fixes is kept only if it has one fix.
+    for (std::size_t k = 0; k < n; ++k) {
+      if (best[k] && (best_count >= 2 || n == 1)) out.push_back(gps[w.begin + k]);
+      else ++*rejected;
+    }
+  }
+  return out;
+}
+
 int nearest_frame(const std::vector<KeyFrame>& frames, double t, double max_dt_s) {
   if (frames.empty()) return -1;
   auto it = std::lower_bound(frames.begin(), frames.end(), t,
@@ -116,7 +181,8 @@ GpsConstraintStats add_gps_constraints(const std::vector<KeyFrame>& frames, cons
         continue;
       }
       const Pose2 rel = usable[static_cast<std::size_t>(node)].odometry.between(g.odometry);
-      graph->add_position(node, rel.transform(config.antenna_in_robot_m), g.position_m, g.covariance);
+      graph->add_position(node, rel.transform(config.antenna_in_robot_m), g.position_m, g.covariance,
+                          optimization::RobustKernel::cauchy(config.robust_scale));
       ++stats.fixes_used;
     }
     stats.windows = split_windows(gps, config.window_gap_s).size();

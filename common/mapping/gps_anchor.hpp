@@ -35,7 +35,17 @@ struct GpsAnchorConfig {
   double max_time_to_frame_s = 2.5;  ///< a fix farther in time from every frame is unused
   double window_gap_s = 20.0;        ///< fixes further apart than this start a new window
   double min_window_extent_m = 2.0;  ///< a window must span this much for a heading
+  /// Multipath can shift a fix by tens of metres with a normal quality flag. Within a
+  /// window the fixes must agree with the odometry track up to one rigid motion: a
+  /// RANSAC fit keeps the fixes within max(outlier_sigmas * sigma, min_outlier_m).
+  double outlier_sigmas = 5.0;
+  double min_outlier_m = 0.5;
+  double robust_scale = 10.0;  ///< Cauchy kernel on the GPS constraints (a last resort after the RANSAC test)
 };
+
+/// Fixes of `gps` consistent with their window's odometry track; *rejected counts the rest.
+std::vector<GpsObservation> reject_gps_outliers(const std::vector<GpsObservation>& gps, const GpsAnchorConfig& config,
+                                                std::size_t* rejected);
 
 /// A run of consecutive fixes (indices into the observations).
 struct GpsWindow {

@@ -38,7 +38,8 @@ class Builder {
  public:
   Builder(const std::vector<KeyFrame>& frames, const std::vector<GpsObservation>& gps, const MappingConfig& config,
           const ProgressCallback& progress)
-      : frames_(frames), gps_(gps), config_(config), progress_(progress) {}
+      : result_(), frames_(frames), gps_(reject_gps_outliers(gps, config.gps, &result_.gps_outliers)),
+        config_(config), progress_(progress) {}
 
   MappingResult run();
 
@@ -66,11 +67,11 @@ class Builder {
     result_.times.push_back({name, std::chrono::duration<double>(Clock::now() - start).count()});
   }
 
+  MappingResult result_;  // before gps_, whose initialiser fills its outlier count
   const std::vector<KeyFrame>& frames_;
-  const std::vector<GpsObservation>& gps_;
+  const std::vector<GpsObservation> gps_;
   const MappingConfig& config_;
   const ProgressCallback& progress_;
-  MappingResult result_;
   std::vector<registration::ReferenceScan> refs_;
   std::vector<Eigen::Vector2d> centres_;
   std::vector<Pose2> poses_;

@@ -140,6 +140,7 @@ struct MappingResult {
   double odometry_scale = 1.0;      ///< and of the odometry constraints
   std::size_t incremental_solves = 0;
   GpsConstraintStats gps;
+  std::size_t gps_outliers = 0;  ///< fixes inconsistent with their window's odometry track
   optimization::OptimizationResult final_solve;  ///< rounds, chi2, status
   std::vector<NetworkEdge> edges;
   std::vector<StageTime> times;

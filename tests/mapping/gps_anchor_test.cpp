@@ -52,6 +52,24 @@ TEST(GpsAnchor, AlignmentRecoversTheOdometryToMapTransform) {
   EXPECT_FALSE(align_odometry(shortg, {0, shortg.size()}, GpsAnchorConfig{}).ok);
 }
 
+TEST(GpsAnchor, MultipathJumpsWithNormalQualityAreRejected) {
+  auto g = fixes(0, 8);                              // 9 consistent fixes at the entry
+  auto exit = fixes(60, 66);                         // 7 at the exit
+  g[3].position_m += Eigen::Vector2d(30.0, -12.0);   // multipath: 32 m off
+  exit[5].position_m += Eigen::Vector2d(0.0, 11.0);  // 11 m off
+  g.insert(g.end(), exit.begin(), exit.end());
+  std::size_t rejected = 0;
+  const auto kept = reject_gps_outliers(g, GpsAnchorConfig{}, &rejected);
+  EXPECT_EQ(rejected, 2u);
+  ASSERT_EQ(kept.size(), g.size() - 2);
+  for (const auto& k : kept) EXPECT_LT((k.position_m - (kOdometryToMap * k.odometry).translation()).norm(), 1e-6);
+  // Clean fixes are all kept, as is a window of a single fix.
+  auto clean = fixes(0, 8);
+  clean.push_back(fixes(50, 50).front());
+  EXPECT_EQ(reject_gps_outliers(clean, GpsAnchorConfig{}, &rejected).size(), clean.size());
+  EXPECT_EQ(rejected, 0u);
+}
+
 TEST(GpsAnchor, NearestFrameInTime) {
   const auto f = frames(0, 10, 2);
   EXPECT_EQ(nearest_frame(f, 4.9, 2.5), 2);
