@@ -1,17 +1,13 @@
 #include "io/png.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
 #include <array>
-#include <atomic>
-#include <cerrno>
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
+#include "io/atomic_file.hpp"
 #include "io/error.hpp"
 
 namespace umbra::io {
@@ -118,21 +114,6 @@ std::vector<std::uint8_t> header(const viz::Image& image) {
   return h;
 }
 
-std::string temporary_name(const std::string& path) {
-  static std::atomic<unsigned> counter{0};
-  return path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-}
-
-void write_all(int fd, const std::vector<std::uint8_t>& bytes, const std::string& path) {
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw FileError(path, 0, "", std::string("cannot write: ") + std::strerror(errno));
-    done += static_cast<std::size_t>(n);
-  }
-}
-
 }  // namespace
 
 std::vector<std::uint8_t> encode_png(const viz::Image& image, const PngOptions& options) {
@@ -151,26 +132,7 @@ void write_png(const std::string& path, const viz::Image& image, const PngOption
   } catch (const FileError& e) {
     throw FileError(path, 0, e.field(), e.reason());
   }
-  const std::string tmp = temporary_name(path);
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0) throw FileError(path, 0, "", std::string("cannot create: ") + std::strerror(errno));
-  try {
-    write_all(fd, bytes, path);
-  } catch (...) {
-    ::close(fd);
-    std::remove(tmp.c_str());
-    throw;
-  }
-  if (::close(fd) != 0) {
-    const int err = errno;
-    std::remove(tmp.c_str());
-    throw FileError(path, 0, "", std::string("cannot write: ") + std::strerror(err));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    std::remove(tmp.c_str());
-    throw FileError(path, 0, "", std::string("cannot replace: ") + std::strerror(err));
-  }
+  write_file_atomically(path, bytes);
 }
 
 }  // namespace umbra::io
