@@ -7,10 +7,14 @@ target_compile_options(umbra_warnings INTERFACE
   $<$<BOOL:${UMBRA_WERROR}>:-Werror>)
 
 add_library(umbra_sanitize INTERFACE)
-if(UMBRA_SANITIZE)
+if(UMBRA_SANITIZE OR UMBRA_FUZZ)
   target_compile_options(umbra_sanitize INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(umbra_sanitize INTERFACE -fsanitize=address,undefined)
+endif()
+if(UMBRA_FUZZ)
+  # libFuzzer's coverage in every library the fuzz targets link (fuzz/CMakeLists.txt).
+  target_compile_options(umbra_sanitize INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 # umbra_add_stage(NAME SOURCES ... [DEPS ...] [PRIVATE_DEPS ...])

@@ -1,5 +1,7 @@
 #include "localizer/localizer_app.hpp"
 
+#include <time.h>
+
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -24,6 +26,13 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// CPU time of the calling thread, ms.
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}
+
 struct Args {
   std::string map, log, initial_pose, initial_pose_xy;
   OutputPaths out;
@@ -40,8 +49,8 @@ app::Options make_options(Args* a) {
                  "The start comes from --initial-pose / --initial-pose-xy, else from the GPS fixes at the\n"
                  "start of the drive (position, and heading from their track against the odometry); scans\n"
                  "before it get no pose.");
-  o.value("map", "MAP", "map file written by the mapper", &a->map, true);
-  o.value("log", "LOG", "CARMEN log, plain or gzip; '-' reads standard input as it arrives", &a->log, true);
+  o.value("map", "MAP", "map file written by the mapper (required)", &a->map);
+  o.value("log", "LOG", "CARMEN log, plain or gzip; '-' reads standard input as it arrives (required)", &a->log);
   o.value("poses", "CSV", "pose per scan: timestamp,x,y,heading,latitude,longitude,sigma_x,sigma_y,sigma_heading,"
           "status,frame_id,icp_inliers,latency_ms ('-' = stdout, line-buffered)", &a->out.poses);
   o.value("tum", "FILE", "pose per scan as TUM", &a->out.tum);
@@ -60,8 +69,9 @@ app::Options make_options(Args* a) {
   o.epilog("Examples:\n"
            "  localizer --map campus.map --log drive.log.gz --poses poses.csv\n"
            "  zcat drive.log.gz | localizer --map campus.map --log - --poses - --nmea gga.nmea\n"
-           "Exit codes: 0 done, 2 bad usage or bad input (map missing, truncated, corrupted or of another\n"
-           "version; log line malformed without --lenient), 1 internal error.");
+           "A map that is missing, truncated, corrupted or of another version stops with exit 2 before any\n"
+           "output is opened; a malformed log line stops the run with exit 2 naming the file and line\n"
+           "(--lenient skips and counts it).");
   return o;
 }
 
@@ -73,19 +83,15 @@ struct Comparisons {
 
 class Replay {
  public:
-  Replay(const Args& a, const LocalizerProgramConfig& c, const Map& map, localization::Localizer& loc, Outputs& out,
-         RunReport& report)
-      : a_(a), c_(c), loc_(loc), out_(out), report_(report), gps_(map, c.gps_filter, c.gps_init),
-        start_(explicit_start(a.initial_pose, a.initial_pose_xy, map)) {
+  Replay(const Args& a, const LocalizerProgramConfig& c, const Map& map, const std::optional<Pose2>& start,
+         localization::Localizer& loc, Outputs& out, RunReport& report)
+      : a_(a), c_(c), loc_(loc), out_(out), report_(report), gps_(map, c.gps_filter, c.gps_init), start_(start) {
     report_.start = start_ ? (a.initial_pose.empty() ? "--initial-pose-xy " + a.initial_pose_xy
                                                      : "--initial-pose " + a.initial_pose)
                            : "waiting for the GPS heading fit (no fit was ready)";
   }
 
-  void run() {
-    io::CarmenReadOptions ro;
-    ro.lenient = a_.lenient;
-    io::CarmenReader reader(a_.log, ro);
+  void run(io::CarmenReader& reader) {
     pipeline::DriveStreamOptions so;
     so.sync = pipeline::DriveStreamOptions::Sync::kLatest;
     so.max_odometry_gap_s = c_.max_odometry_gap_s;
@@ -132,10 +138,13 @@ class Replay {
       start(*start_, localization::initial_covariance(c_.initial_pose), s.odometry);
     }
     const auto t0 = Clock::now();
+    const double c0 = thread_cpu_ms();
     const localization::ScanResult r = loc_.process(s.scan, s.odometry);
+    const double cpu = thread_cpu_ms() - c0;
     const double ms = 1e3 * seconds_since(t0);
     if (r.dropped || !r.initialized) return;
     report_.latency_ms.push_back(ms);
+    report_.cpu_ms.push_back(cpu);
     report_.work_s += 1e-3 * ms;
     if (!has_first_) first_time_ = r.timestamp_s, has_first_ = true;
     report_.log_span_s = r.timestamp_s - first_time_;
@@ -189,13 +198,24 @@ int run(int argc, char** argv) {
     std::cout << params.to_yaml("umbra localizer configuration (build/bin/localizer --print-config)");
     return 0;
   }
+  // Checked after --print-config, which needs neither.
+  if (a.map.empty()) throw app::UsageError("missing required option --map (see --help)");
+  if (a.log.empty()) throw app::UsageError("missing required option --log (see --help)");
   RunReport report;
   report.map_path = a.map;
   report.log_path = a.log;
+  // Everything that can be wrong with the input is found before any output is opened.
   Map header;
   std::unique_ptr<localization::Localizer> loc = load(a.map, config, &header, &report);
+  const std::optional<Pose2> start = explicit_start(a.initial_pose, a.initial_pose_xy, header);
+  if (!start && !header.georeferenced)
+    throw app::UsageError("the map is not georeferenced, so GPS fixes cannot start the localizer: give "
+                          "--initial-pose-xy X,Y,HEADING_RAD");
+  io::CarmenReadOptions ro;
+  ro.lenient = a.lenient;
+  io::CarmenReader reader(a.log, ro);
   Outputs out(a.out, header, a.log == "-");
-  Replay(a, config, header, *loc, out, report).run();
+  Replay(a, config, header, start, *loc, out, report).run(reader);
   out.close();
   if (!a.quiet) std::cerr << format_summary(report);
   return 0;

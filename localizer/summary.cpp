@@ -52,8 +52,10 @@ std::string format_summary(const RunReport& r) {
              "failures\n",
              u(s.skipped), u(s.outside_map), u(s.gated), u(s.dropped), u(s.searches), u(s.recoveries),
              u(s.numerical_failures));
-  out += fmt("  latency    median %.3f ms, p99 %.3f ms, max %.3f ms per scan\n", quantile(r.latency_ms, 0.5),
-             quantile(r.latency_ms, 0.99), quantile(r.latency_ms, 1.0));
+  out += fmt("  latency    median %.3f ms, p99 %.3f ms, max %.3f ms per scan (wall clock; CPU time: median %.3f, "
+             "p99 %.3f, max %.3f ms)\n",
+             quantile(r.latency_ms, 0.5), quantile(r.latency_ms, 0.99), quantile(r.latency_ms, 1.0),
+             quantile(r.cpu_ms, 0.5), quantile(r.cpu_ms, 0.99), quantile(r.cpu_ms, 1.0));
   out += fmt("  real time  %.1fx (log %.1f s in %.2f s wall; per-scan work %.3f s)\n",
              r.wall_s > 0.0 ? r.log_span_s / r.wall_s : 0.0, r.log_span_s, r.wall_s, r.work_s);
   return out;

@@ -20,7 +20,8 @@ struct RunReport {
   localization::LocalizerStats stats;
   io::CarmenReadStats log;
   pipeline::DriveStreamStats stream;
-  std::vector<double> latency_ms;  ///< per processed scan
+  std::vector<double> latency_ms;  ///< per processed scan, wall clock
+  std::vector<double> cpu_ms;      ///< the same in thread CPU time (without waits for the CPU)
   double log_span_s = 0.0;         ///< last scan time - first scan time
   double wall_s = 0.0;             ///< the replay, reading and writing included
   double work_s = 0.0;             ///< sum of the per-scan work

@@ -87,8 +87,8 @@ int run(int argc, char** argv) {
                    "and filtered, normals estimated, map frames chosen along the path, registered pairwise by robust\n"
                    "ICP into a constraint network, and all frame poses solved together by Lu-Milios optimisation\n"
                    "anchored by the GPS fixes at the entry and exit of the blocked area.");
-  opt.value("log", "LOG", "CARMEN log, plain or gzip ('-' for standard input)", &a.log, true);
-  opt.value("out", "MAP", "map file to write (atomically)", &a.out, true);
+  opt.value("log", "LOG", "CARMEN log, plain or gzip ('-' for standard input) (required)", &a.log);
+  opt.value("out", "MAP", "map file to write (atomically) (required)", &a.out);
   opt.value("poses", "CSV", "also write one row per map frame: timestamp,x,y,heading,latitude,longitude,...", &a.poses);
   opt.value("tum", "FILE", "also write the map frame poses as TUM", &a.tum);
   opt.value("dead-reckoning", "CSV", "also write the frames' dead-reckoned poses (odometry aligned by the entry GPS)",
@@ -111,6 +111,9 @@ int run(int argc, char** argv) {
     std::cout << params.to_yaml("umbra mapper configuration (build/bin/mapper --print-config)");
     return 0;
   }
+  // Checked after --print-config, which needs neither.
+  if (a.log.empty()) throw app::UsageError("missing required option --log (see --help)");
+  if (a.out.empty()) throw app::UsageError("missing required option --out (see --help)");
   if (!a.trajectory.empty() && a.trajectory_origin.empty())
     throw app::UsageError("--trajectory needs --trajectory-origin LAT,LON,ALT");
 

@@ -51,6 +51,10 @@ void bind(ParamSet& p, const std::string& prefix, localization::RecoveryConfig& 
   p.add(k + "max_rotation_rad", &c.max_rotation_rad, {0.001, 3.2}, "rad", "widest rotation window, +-");
   p.add(k + "max_rotation_per_search_rad", &c.max_rotation_per_search_rad, {0.001, 3.2}, "rad",
         "wider rotation windows are split into parts searched on successive scans (one search per scan)");
+  p.add(k + "max_window_m", &c.max_window_m, {0.01, 1000.0}, "m",
+        "cap of the translation window once grown by the lever arm of the heading hypotheses");
+  p.add(k + "reanchor_distance_m", &c.reanchor_distance_m, {0.0, 1e6}, "m",
+        "a search that went this far from where it began takes a new anchor");
   p.add(k + "refine_sigma_translation_m", &c.refine_sigma_translation_m, {0.001, 100.0}, "m",
         "ICP prior sigma about a correlative hit");
   p.add(k + "refine_sigma_rotation_rad", &c.refine_sigma_rotation_rad, {0.0001, 3.2}, "rad", "... and its rotation");
@@ -117,6 +121,8 @@ void bind_fusion(ParamSet& p, const std::string& prefix, localization::Localizer
         "scans with a larger share of NaN / invalid ranges are not matched (the filter only predicts)");
   p.add(k + "confirm_scans", &c.confirm_scans, {1, 1000}, "scans",
         "matchable scans that must each verify after a re-acquisition jump before the status is matched");
+  p.add(k + "probation_max_misses", &c.probation_max_misses, {0, 1000}, "scans",
+        "scans that fail to confirm a re-acquisition jump, at most; one more and the jump is undone");
   p.add(k + "min_scan_points", &c.min_scan_points, {1, 100000}, "points",
         "scans with fewer preprocessed points are not matched");
 }

@@ -271,12 +271,21 @@ void ParamSet::set_assignment(const std::string& assignment) {
 }
 
 namespace {
-void flatten(const YAML::Node& node, const std::string& prefix, const std::string& origin,
+// Deeper than any registered key: only a recursive alias (a: &x {b: *x}) gets here.
+constexpr int kMaxNesting = 32;
+
+void flatten(const YAML::Node& node, const std::string& prefix, const std::string& origin, int depth,
              const std::function<void(const std::string&, const YAML::Node&)>& visit) {
+  if (depth > kMaxNesting)
+    throw ConfigError(origin, static_cast<std::uint64_t>(node.Mark().line + 1), "",
+                      "maps nested more than " + std::to_string(kMaxNesting) + " deep (a recursive alias?)");
   if (node.IsMap()) {
     for (const auto& kv : node) {
-      const std::string k = kv.first.as<std::string>();
-      flatten(kv.second, prefix.empty() ? k : prefix + "." + k, origin, visit);
+      if (!kv.first.IsScalar())  // a list, a map or null as a key: no parameter is named so
+        throw ConfigError(origin, static_cast<std::uint64_t>(kv.first.Mark().line + 1), prefix,
+                          "a key must be a plain name, not a list, a map or null");
+      const std::string k = kv.first.Scalar();
+      flatten(kv.second, prefix.empty() ? k : prefix + "." + k, origin, depth + 1, visit);
     }
   } else if (node.IsNull()) {
     if (!prefix.empty())
@@ -296,7 +305,7 @@ void ParamSet::load_string(const std::string& yaml, const std::string& origin) {
   }
   if (root.IsNull()) return;  // an empty file changes nothing
   if (!root.IsMap()) throw ConfigError(origin, 1, "", "expected a map of keys at the top level");
-  flatten(root, "", origin, [&](const std::string& key, const YAML::Node& value) {
+  flatten(root, "", origin, 0, [&](const std::string& key, const YAML::Node& value) {
     const auto line = static_cast<std::uint64_t>(value.Mark().line + 1);
     Entry& e = entry(key, origin, line);
     if (value.IsSequence()) {

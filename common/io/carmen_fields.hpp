@@ -22,9 +22,19 @@ struct FieldName {
   std::string str() const { return index < 0 ? std::string(name) : std::string(name) + " " + std::to_string(index); }
 };
 
+/// The token for an error message: at most 40 bytes, bytes that are not printable ASCII
+/// as \xNN (a corrupted log must not put control characters into the one-line reason).
 inline std::string quoted(std::string_view token) {
   constexpr std::size_t kMax = 40;
-  std::string q = "'" + std::string(token.substr(0, kMax));
+  static const char* digits = "0123456789abcdef";
+  std::string q = "'";
+  for (const char ch : token.substr(0, kMax)) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c < 0x7f && c != '\\')
+      q += ch;
+    else
+      q += std::string("\\x") + digits[c >> 4] + digits[c & 0xF];
+  }
   if (token.size() > kMax) q += "...";
   return q + "'";
 }

@@ -2,7 +2,10 @@
 // Line-at-a-time reading of plain or gzip text (zlib reads plain files
 // transparently), or of standard input ("-"). A fixed buffer is reused, so memory
 // does not grow with the file; a line may not exceed max_line_bytes. Private to io/.
+// Standard input is read as data arrives (read(2), gzip inflated incrementally), so a
+// live pipe's lines are delivered at once: gzread would wait for a whole buffer.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,9 +36,15 @@ class LineReader {
 
  private:
   bool fill();
+  void make_room();     ///< space for one more chunk at the end of the buffer
+  bool fill_stream();   ///< fill() for standard input
+  void open_stream();
 
+  struct StreamInflate;
   std::string name_;
   gzFile_s* file_ = nullptr;
+  int stream_fd_ = -1;                     ///< standard input (dup), read as data arrives
+  std::unique_ptr<StreamInflate> inflate_;  ///< gzip on standard input
   std::vector<char> buffer_;
   std::size_t begin_ = 0, end_ = 0, scanned_ = 0;
   std::size_t max_line_bytes_;

@@ -122,6 +122,7 @@ void Decoder::require(std::uint64_t bytes, const std::string& where) const {
 
 void Decoder::read(std::uint8_t* out, std::size_t bytes, const std::string& where, Section* section) {
   require(bytes, where);
+  if (bytes == 0) return;  // an empty payload (out may be null: memcpy and fread want a buffer)
   src_.read(out, bytes);
   file_crc_ = crc32(file_crc_, out, bytes);
   if (section) section->crc = crc32(section->crc, out, bytes);

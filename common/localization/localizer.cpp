@@ -26,15 +26,19 @@ double position_sigma(const Eigen::Matrix3d& covariance) {
 Localizer::Localizer(const Map& map, const LocalizerConfig& config)
     : config_(config),
       matcher_(std::make_unique<MapMatcher>(map, config.matcher)),
+      cloud_(map, config.recovery.cloud_cell_m),
       recovery_(config.recovery),
       mounting_(map.mounting),
-      ukf_(config.ukf) {}
+      ukf_(config.ukf),
+      fallback_(config.ukf) {}
 
 void Localizer::initialize(const Pose2& pose, const Eigen::Matrix3d& covariance, const Pose2& odometry) {
   ukf_.reset(pose, covariance);
   last_odometry_ = odometry;
   initialized_ = true;
   searching_ = true;
+  verified_once_ = false;
+  probation_left_ = 0;
   since_accepted_ = 0;
   recovery_.reset();
 }
@@ -43,6 +47,8 @@ void Localizer::predict(const Pose2& odometry) {
   // eq. (5) / (7) on the odometry between the readings of consecutive scans.
   const Pose2 from = last_odometry_;
   last_odometry_ = odometry;
+  if (probation_left_ > 0 && !predict_filter(config_.process_model, &fallback_, from, odometry, config_.motion).ok)
+    ++stats_.numerical_failures;
   if (predict_filter(config_.process_model, &ukf_, from, odometry, config_.motion).ok) return;
   // The covariance lost its Cholesky factor: move the mean alone, rebuild the
   // covariance from its diagonal plus the process noise.
@@ -62,7 +68,8 @@ bool Localizer::usable(const scan::PreprocessResult& pre) const {
 Eigen::Matrix3d Localizer::measurement_noise(const MapMatch& m) const {
   if (m.verified) {
     const double t2 = config_.map_sigma_translation_m * config_.map_sigma_translation_m;
-    const Eigen::Matrix3d floor = Eigen::Vector3d(t2, t2, config_.map_sigma_rotation_rad * config_.map_sigma_rotation_rad).asDiagonal();
+    const double r2 = config_.map_sigma_rotation_rad * config_.map_sigma_rotation_rad;
+    const Eigen::Matrix3d floor = Eigen::Vector3d(t2, t2, r2).asDiagonal();
     // The frames' pose errors are independent: a combination of k frames divides them by k.
     const double k = std::max(1, m.frames_fused);
     return config_.measurement_covariance_scale * m.covariance + (m.frame_covariance + floor) / k;
@@ -74,6 +81,7 @@ Eigen::Matrix3d Localizer::measurement_noise(const MapMatch& m) const {
 void Localizer::fuse(const MapMatch& m, ScanResult* r) {
   r->frame_id = m.frame_index >= 0 ? static_cast<int>(m.frame_id) : -1;
   r->frames_tried = m.frames_tried;
+  r->frames_fused = m.frames_fused;
   r->icp_inliers = m.inliers;
   r->icp_correspondences = m.icp.correspondences;
   r->icp_trust_failures = m.icp.trust_failures;
@@ -90,37 +98,92 @@ void Localizer::fuse(const MapMatch& m, ScanResult* r) {
   r->fused = m.verified && u.accepted;
 }
 
-void Localizer::search(const std::vector<FrameCandidate>& candidates, ScanResult* r) {
-  const RecoveryAttempt a = recovery_.step(*matcher_, points_, ukf_.mean(), candidates);
+void Localizer::track(ScanResult* r) {
+  const std::vector<FrameCandidate> candidates = matcher_->candidates(points_, r->predicted);
+  if (candidates.empty()) {
+    r->outside_map = true;
+    ++stats_.outside_map;
+    return;
+  }
+  fuse(matcher_->match(points_, candidates, matcher_->prior(r->predicted, ukf_.covariance())), r);
+  if (probation_left_ == 0) return;
+  if (r->fused && r->inlier_ratio >= config_.recovery.min_inlier_ratio) {
+    if (--probation_left_ == 0) ++stats_.jumps_confirmed, recovery_.reset();
+    return;
+  }
+  if (++probation_misses_ <= config_.probation_max_misses) return;
+  // Not confirmed: back to the dead-reckoned estimate, and the search goes on.
+  ++stats_.jumps_rejected;
+  probation_left_ = 0;
+  ukf_ = fallback_;
+  searching_ = true;
+  r->fused = r->matched = false;
+  r->probation_failed = true;
+}
+
+void Localizer::search(ScanResult* r) {
+  r->searching = true;
+  const RecoveryAttempt a = recovery_.step(*matcher_, cloud_, points_, ukf_.mean());
   r->searched = a.searched;
+  r->search_window_m = a.window.window.translation_m;
+  r->search_score = a.search.found ? a.search.score : 0.0;
+  r->frames_fused = a.match.frames_fused;
   stats_.searches += a.searched;
-  if (!a.recovered) return;
+  if (!a.recovered) {
+    if (!r->outside_map) {
+      r->outside_map = matcher_->candidates(points_, r->predicted).empty();
+      stats_.outside_map += r->outside_map;
+    }
+    return;
+  }
   ++stats_.recoveries;
-  ukf_.reset(a.match.pose, measurement_noise(a.match));
+  r->outside_map = false;
+  const Eigen::Matrix3d noise = measurement_noise(a.match);
   r->recovered = r->matched = r->fused = true;
   r->frame_id = static_cast<int>(a.match.frame_id);
-  r->frames_tried = 1;
+  r->frames_tried = a.match.frames_tried;
   r->icp_inliers = a.match.inliers;
   r->icp_correspondences = a.match.icp.correspondences;
+  r->icp_trust_failures = a.match.icp.trust_failures;
+  r->icp_iterations = a.match.icp.iterations;
   r->inlier_ratio = a.match.icp.inlier_ratio;
   r->map_match_pose = a.match.pose;
   r->map_match_valid = true;
+  searching_ = false;
+  // Explained by the prediction's uncertainty: an ordinary update. Else a jump.
+  const filter::UkfUpdateResult u = ukf_.update(a.match.pose, noise);
+  r->mahalanobis2 = u.mahalanobis2;
+  if (u.accepted) {
+    recovery_.reset();
+    return;
+  }
+  fallback_ = ukf_;
+  ukf_.reset(a.match.pose, noise);
+  probation_left_ = std::max(1, config_.confirm_scans);
+  probation_misses_ = 0;
 }
 
 void Localizer::finish(ScanResult* r) {
-  if (r->fused) {
-    since_accepted_ = 0;
-    searching_ = false;
+  since_accepted_ = r->fused ? 0 : since_accepted_ + 1;
+  const bool lost = r->outside_map || since_accepted_ >= config_.lost_after_scans ||
+                    !(position_sigma(ukf_.covariance()) <= config_.lost_sigma_m);
+  if (lost && !searching_) {
+    searching_ = true;
+    if (probation_left_ > 0) {  // lost while a jump was still unconfirmed: undo the jump
+      ukf_ = fallback_;
+      probation_left_ = 0;
+      ++stats_.jumps_rejected;
+      r->probation_failed = true;
+      r->fused = r->matched = false;
+    }
     recovery_.reset();
-  } else {
-    ++since_accepted_;
   }
+  r->on_probation = probation_left_ > 0;
   r->pose = ukf_.mean();
   r->covariance = ukf_.covariance();
-  const bool lost = r->outside_map || since_accepted_ >= config_.lost_after_scans ||
-                    !(position_sigma(r->covariance) <= config_.lost_sigma_m);
-  if (lost) searching_ = true;
-  r->status = r->fused ? LocalizationStatus::kMatched : lost ? LocalizationStatus::kLost : LocalizationStatus::kOdometry;
+  const bool matched = r->fused && !r->on_probation;
+  verified_once_ = verified_once_ || matched;
+  r->status = matched ? LocalizationStatus::kMatched : lost ? LocalizationStatus::kLost : LocalizationStatus::kOdometry;
   stats_.matched += r->status == LocalizationStatus::kMatched;
   stats_.odometry += r->status == LocalizationStatus::kOdometry;
   stats_.lost += r->status == LocalizationStatus::kLost;
@@ -153,18 +216,15 @@ ScanResult Localizer::process(const LaserScan& scan, const Pose2& odometry) {
   if (!points_usable_) {
     r.scan_skipped = true;
     ++stats_.skipped;
-    finish(&r);
-    return r;
+  } else if (searching_) {
+    if (verified_once_ && position_sigma(ukf_.covariance()) <= config_.lost_sigma_m) {
+      track(&r);
+      if (r.fused) searching_ = false, recovery_.reset();
+    }
+    if (!r.fused) search(&r);
+  } else {
+    track(&r);
   }
-  const std::vector<FrameCandidate> candidates = matcher_->candidates(points_, r.predicted);
-  if (candidates.empty()) {
-    r.outside_map = true;
-    ++stats_.outside_map;
-    finish(&r);
-    return r;
-  }
-  fuse(matcher_->match(points_, candidates, matcher_->prior(r.predicted, ukf_.covariance())), &r);
-  if (!r.fused && searching_) search(candidates, &r);
   finish(&r);
   return r;
 }

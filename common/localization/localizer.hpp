@@ -8,11 +8,23 @@
 //   gated by the Mahalanobis distance of the innovation.
 // Status per scan: `matched` (a verified match was fused), `odometry` (coasting, the
 // covariance growing), `lost` (no accepted match for lost_after_scans scans, the
-// position uncertainty above lost_sigma_m, or no map frame within reach). Until the
-// first verified match after the start, and whenever lost, each scan also runs one
-// step of the widening correlative search (recovery.hpp); a verified hit resets the
-// filter there. Scans that cannot be matched (NaN ranges, no returns, too few points)
-// only predict; a scan whose time does not advance is dropped and changes nothing.
+// position uncertainty above lost_sigma_m, or no map frame within reach).
+// Two modes: tracking (the above) and searching. The localizer searches from its start
+// until the first verified match, and whenever lost: each scan runs one step of the
+// widening correlative search about the dead-reckoned prediction (recovery.hpp) instead
+// of tracking ICP (after a first verified match, a lost filter whose position sigma is
+// still within lost_sigma_m first tries tracking ICP: coasting through an unmapped or
+// featureless stretch ends as soon as a match passes the gate). A verified hit that the prediction's uncertainty explains (inside
+// the gate) is fused as any match. A hit beyond it (a jump: kidnapped, or lost for
+// long) resets the filter there and tracking resumes on probation: confirm_scans
+// matchable scans must verify, fuse and explain as much of the scan as a re-acquisition
+// must (recovery.min_inlier_ratio) before the status says `matched`; after more than
+// probation_max_misses scans that do not, the filter returns to the dead-reckoned
+// estimate it had before the jump (propagated meanwhile) and the search goes on. Places that look
+// alike (a building's repeated rooms, corridors crossing at right angles) can give a
+// verified single-scan hit; they rarely survive several scans of motion.
+// Scans that cannot be matched (NaN ranges, no returns, too few points) only predict; a
+// scan whose time does not advance is dropped and changes nothing.
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
@@ -21,6 +33,7 @@
 #include "core/sensor_data.hpp"
 #include "filter/motion_model.hpp"
 #include "filter/ukf.hpp"
+#include "localization/map_cloud.hpp"
 #include "localization/map_matcher.hpp"
 #include "localization/process_model.hpp"
 #include "localization/recovery.hpp"
@@ -55,6 +68,8 @@ struct LocalizerConfig {
   double lost_sigma_m = 1.0;       ///< position 1-sigma (major axis) above this: `lost`
   double max_invalid_beam_ratio = 0.0;  ///< a scan with more NaN / invalid beams is not matched
   int min_scan_points = 20;        ///< preprocessed points needed to match
+  int confirm_scans = 3;           ///< matchable scans that must confirm a re-acquisition jump
+  int probation_max_misses = 1;    ///< scans that fail to confirm it, at most
 };
 
 struct ScanResult {
@@ -69,10 +84,16 @@ struct ScanResult {
   bool matched = false;       ///< a verified map match this scan
   bool fused = false;         ///< the UKF accepted it (or the recovery reset the filter to it)
   bool gated = false;         ///< a verified match the Mahalanobis gate rejected
+  bool searching = false;     ///< the scan was handled in searching mode
   bool searched = false;      ///< a correlative recovery search ran
-  bool recovered = false;     ///< the recovery re-acquired the map this scan (filter reset)
+  double search_window_m = 0.0;  ///< its translation half-width
+  double search_score = 0.0;     ///< its best score (0..1; 0 when nothing found)
+  bool recovered = false;     ///< the recovery re-acquired the map this scan
+  bool on_probation = false;  ///< after a re-acquisition jump, not yet confirmed
+  bool probation_failed = false;  ///< a jump was not confirmed: back to dead reckoning
   int frame_id = -1;          ///< map frame matched against (-1: none)
   int frames_tried = 0;
+  int frames_fused = 0;       ///< verified matches of this scan combined (matcher)
   int icp_inliers = 0;
   int icp_correspondences = 0;
   unsigned icp_trust_failures = 0;  ///< registration::TrustFailure bits of the match
@@ -94,7 +115,7 @@ struct LocalizerStats {
   std::uint64_t outside_map = 0;
   std::uint64_t matched = 0, odometry = 0, lost = 0;
   std::uint64_t gated = 0;
-  std::uint64_t searches = 0, recoveries = 0;
+  std::uint64_t searches = 0, recoveries = 0, jumps_confirmed = 0, jumps_rejected = 0;
   std::uint64_t numerical_failures = 0;
 };
 
@@ -125,17 +146,23 @@ class Localizer {
   void predict(const Pose2& odometry);
   bool usable(const scan::PreprocessResult& pre) const;
   void fuse(const MapMatch& m, ScanResult* r);
-  void search(const std::vector<FrameCandidate>& candidates, ScanResult* r);
+  void track(ScanResult* r);
+  void search(ScanResult* r);
   void finish(ScanResult* r);
   Eigen::Matrix3d measurement_noise(const MapMatch& m) const;
 
   LocalizerConfig config_;
   std::unique_ptr<MapMatcher> matcher_;
+  MapCloud cloud_;
   Recovery recovery_;
   SensorMounting mounting_;
   filter::Ukf ukf_;
   bool initialized_ = false;
   bool searching_ = true;  ///< not verified since the start, or lost
+  bool verified_once_ = false;  ///< a match was confirmed since the start
+  int probation_left_ = 0;  ///< scans still to confirm a re-acquisition jump (0: none pending)
+  int probation_misses_ = 0;
+  filter::Ukf fallback_;    ///< the dead-reckoned filter from before the jump
   bool has_time_ = false;
   double last_time_s_ = 0.0;
   Pose2 last_odometry_;

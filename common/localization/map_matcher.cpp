@@ -73,13 +73,18 @@ MapMatch MapMatcher::match_frame(int frame, const ScanPoints& scan, const regist
 
 MapMatch MapMatcher::match(const ScanPoints& scan, const std::vector<FrameCandidate>& candidates,
                            const registration::IcpPrior& prior) const {
+  return match(scan, candidates, prior, config_.min_inlier_ratio);
+}
+
+MapMatch MapMatcher::match(const ScanPoints& scan, const std::vector<FrameCandidate>& candidates,
+                           const registration::IcpPrior& prior, double min_inlier_ratio) const {
   MapMatch best;
   best.pose = prior.guess;
   if (scan.empty()) return best;
   std::vector<MapMatch> verified;
   int tried = 0;
   for (const FrameCandidate& c : candidates) {
-    MapMatch m = match_frame(c.index, scan, prior, config_.min_inlier_ratio);
+    MapMatch m = match_frame(c.index, scan, prior, min_inlier_ratio);
     ++tried;
     if (m.verified) {
       verified.push_back(std::move(m));

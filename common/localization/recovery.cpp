@@ -32,27 +32,55 @@ Recovery::Recovery(const RecoveryConfig& config) : config_(config), schedule_(re
   while (last_round_begin_ < schedule_.size() && schedule_[last_round_begin_].round != last) ++last_round_begin_;
 }
 
-RecoveryAttempt Recovery::step(const MapMatcher& matcher, const ScanPoints& scan, const Pose2& predicted,
-                               const std::vector<FrameCandidate>& candidates) {
-  RecoveryAttempt a;
-  if (candidates.empty() || scan.empty()) return a;
-  a.window = schedule_[next_];
-  next_ = next_ + 1 < schedule_.size() ? next_ + 1 : last_round_begin_;
-  const int frame = candidates.front().index;
-  const Pose2& ref = matcher.frame_pose(frame);
-  const Pose2 centre(predicted.x, predicted.y, wrap_angle(predicted.heading + a.window.heading_offset_rad));
-  a.searched = true;
-  a.search = registration::correlative_match(matcher.reference(frame).scan(), scan, ref.between(centre),
-                                             a.window.window, config_.correlative);
-  if (!a.search.found) return a;
-  a.found = true;
+Pose2 search_centre(const Pose2& anchor, const Pose2& predicted, double offset_rad) {
+  const Pose2 turned(anchor.x, anchor.y, wrap_angle(anchor.heading + offset_rad));
+  return turned.compose(anchor.between(predicted));
+}
+
+namespace {
+
+// Constrained in every direction (a corridor leaves the position along it open).
+bool constrained(const MapMatch& m, const RecoveryConfig& c) {
+  const Eigen::Matrix3d& cov = m.covariance;
+  return !m.icp.degenerate && std::sqrt(std::max(cov(0, 0), cov(1, 1))) <= c.max_sigma_translation_m &&
+         std::sqrt(cov(2, 2)) <= c.max_sigma_rotation_rad;
+}
+
+}  // namespace
+
+// ICP against the frames nearest the hit, and the re-acquisition tests.
+void Recovery::verify(const MapMatcher& matcher, const ScanPoints& scan, RecoveryAttempt* a) const {
   registration::IcpPrior prior;
-  prior.guess = ref.compose(a.search.pose);
+  prior.guess = a->search.pose;
   prior.sigma_translation_m = config_.refine_sigma_translation_m;
   prior.sigma_rotation_rad = config_.refine_sigma_rotation_rad;
-  a.match = matcher.match_frame(frame, scan, prior, config_.min_inlier_ratio);
-  a.recovered = a.match.verified;
-  if (a.recovered) reset();
+  const std::vector<FrameCandidate> candidates = matcher.candidates(scan, a->search.pose);
+  a->match = matcher.match(scan, candidates, prior, config_.min_inlier_ratio);
+  const int needed = std::min<int>(config_.min_agreeing_frames, static_cast<int>(candidates.size()));
+  a->recovered = a->match.verified && a->match.frames_fused >= needed && constrained(a->match, config_);
+}
+
+RecoveryAttempt Recovery::step(const MapMatcher& matcher, const MapCloud& cloud, const ScanPoints& scan,
+                               const Pose2& predicted) {
+  RecoveryAttempt a;
+  if (scan.empty()) return a;
+  if (!has_anchor_ || translation_distance(anchor_, predicted) > config_.reanchor_distance_m)
+    anchor_ = predicted, has_anchor_ = true;
+  a.window = schedule_[next_];
+  next_ = next_ + 1 < schedule_.size() ? next_ + 1 : last_round_begin_;
+  const double lever = translation_distance(anchor_, predicted);
+  a.window.window.translation_m =
+      std::min(config_.max_window_m, a.window.window.translation_m + lever * a.window.window.rotation_rad);
+  // The map around the prediction: as far as the source reaches, plus the window.
+  const double reach = config_.correlative.max_source_range_m + a.window.window.translation_m + 1.0;
+  const Pose2 centre = search_centre(anchor_, predicted, a.window.heading_offset_rad);
+  const ScanPoints reference = cloud.within(centre.translation(), reach);
+  if (static_cast<int>(reference.size()) < config_.min_reference_points) return a;
+  a.searched = true;
+  a.search = registration::correlative_match(reference, scan, centre, a.window.window, config_.correlative);
+  if (!a.search.found) return a;
+  a.found = true;
+  verify(matcher, scan, &a);
   return a;
 }
 

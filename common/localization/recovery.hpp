@@ -1,30 +1,49 @@
 #pragma once
-// Re-acquisition when the localizer is lost or not yet verified (the issue's "search
-// around the prediction with a widening window"): a correlative search (Olson 2009,
-// registration/correlative_matcher.hpp) of the current scan against the nearest map
-// frame, in a window about the dead-reckoned prediction that widens after each failed
-// round. At most one search runs per scan, so latency stays bounded: a window wider in
-// rotation than max_rotation_per_search_rad is split into parts searched on successive
-// scans (the window is relative to the prediction, which moves with the vehicle). A hit
-// seeds ICP, and only a verified ICP match (trusted, enough inliers) re-acquires.
+// Re-acquisition when the localizer is not yet verified after its start, or lost (the
+// issue's "search around the prediction with a widening window"): a correlative search
+// (Olson 2009, registration/correlative_matcher.hpp) of the current scan against the
+// map points around the dead-reckoned prediction (map_cloud.hpp), in a window that
+// widens after each failed search. At most one search runs per scan, so latency stays
+// bounded: a window wider in rotation than max_rotation_per_search_rad is split into
+// parts searched on successive scans. A heading error at the start of the search
+// bends the whole dead-reckoned path since, so the hypotheses are errors of the pose
+// where the search began (its anchor): a heading offset turns the path travelled since
+// the anchor about it, and the translation window grows by the lever arm times the
+// part's rotation half-width. A hit seeds the map matcher's ICP against the nearest
+// frames, and only a match that verifies with the stricter min_inlier_ratio, agreed by
+// min_agreeing_frames frames where that many are in reach, and constrained in every
+// direction (not degenerate), re-acquires.
 #include <vector>
 
+#include "localization/map_cloud.hpp"
 #include "localization/map_matcher.hpp"
 #include "registration/correlative_matcher.hpp"
 
 namespace umbra::localization {
 
 struct RecoveryConfig {
-  registration::CorrelativeConfig correlative = {0.10, 0.15, 5, 20.0, 200, 0.45};
+  /// The search; its min_score is stricter than the mapper's loop seeds (0.45): a wrong
+  /// place that looks alike typically scores 0.5, the right one above 0.9.
+  registration::CorrelativeConfig correlative = {0.10, 0.15, 5, 20.0, 200, 0.6};
+  double cloud_cell_m = 0.10;         ///< the map points are thinned to one per cell
+  int min_reference_points = 50;      ///< fewer map points around the prediction: no search
   double start_translation_m = 1.0;   ///< first window, +- about the prediction
   double start_rotation_rad = 0.25;
   double growth = 2.0;                ///< window factor after each failed round
   double max_translation_m = 8.0;
   double max_rotation_rad = 3.14159265358979323846;
   double max_rotation_per_search_rad = 0.5;  ///< wider rotation windows are split over scans
+  double max_window_m = 16.0;         ///< cap of the translation window grown by the lever arm
+  double reanchor_distance_m = 50.0;  ///< a search that went this far from its anchor starts a new one
   double refine_sigma_translation_m = 0.2;   ///< ICP prior about the correlative hit
   double refine_sigma_rotation_rad = 0.03;
-  double min_inlier_ratio = 0.5;      ///< a re-acquisition must explain this much of the scan
+  double min_inlier_ratio = 0.6;      ///< a re-acquisition must explain this much of the scan
+  int min_agreeing_frames = 2;        ///< verified, agreeing frames needed (when in reach)
+  /// The re-acquired pose must be constrained in every direction: its ICP 1-sigma at
+  /// most this (a corridor leaves the position along it open, and a search there finds
+  /// the walls anywhere).
+  double max_sigma_translation_m = 0.25;
+  double max_sigma_rotation_rad = 0.02;
 };
 
 /// One search of the schedule: the window and the heading offset of its centre.
@@ -43,29 +62,39 @@ std::vector<RecoveryWindow> recovery_schedule(const RecoveryConfig& config);
 struct RecoveryAttempt {
   bool searched = false;   ///< a correlative search ran
   bool found = false;      ///< it found a candidate above its minimum score
-  bool recovered = false;  ///< ICP verified the candidate
+  bool recovered = false;  ///< the map matcher verified the candidate
   RecoveryWindow window;
-  registration::CorrelativeResult search;
+  registration::CorrelativeResult search;  ///< pose in the map frame
   MapMatch match;          ///< the ICP refinement (valid when found)
 };
 
 class Recovery {
  public:
   explicit Recovery(const RecoveryConfig& config);
-  void reset() { next_ = 0; }
-  /// One step: searches the next window of the schedule about `predicted` in the
-  /// first candidate frame, refines a hit by ICP and verifies it. Advances the
-  /// schedule unless it recovered.
-  RecoveryAttempt step(const MapMatcher& matcher, const ScanPoints& scan, const Pose2& predicted,
-                       const std::vector<FrameCandidate>& candidates);
+  /// Back to the first window, and a new anchor.
+  void reset() { next_ = 0, has_anchor_ = false; }
+  /// One step: searches the next window of the schedule about `predicted`, refines a
+  /// hit by ICP and verifies it. Always advances the schedule (reset() after a
+  /// confirmed re-acquisition).
+  RecoveryAttempt step(const MapMatcher& matcher, const MapCloud& cloud, const ScanPoints& scan,
+                       const Pose2& predicted);
   std::size_t position() const { return next_; }
   const std::vector<RecoveryWindow>& schedule() const { return schedule_; }
+  const RecoveryConfig& config() const { return config_; }
 
  private:
+  void verify(const MapMatcher& matcher, const ScanPoints& scan, RecoveryAttempt* a) const;
+
   RecoveryConfig config_;
   std::vector<RecoveryWindow> schedule_;
   std::size_t next_ = 0;
   std::size_t last_round_begin_ = 0;
+  bool has_anchor_ = false;
+  Pose2 anchor_;  ///< the prediction when the search began
 };
+
+/// The centre of a search with heading offset `offset_rad` about the anchor: the path
+/// from `anchor` to `predicted` turned by the offset about the anchor.
+Pose2 search_centre(const Pose2& anchor, const Pose2& predicted, double offset_rad);
 
 }  // namespace umbra::localization

@@ -69,18 +69,31 @@ void simulate_scans(DriveContext& ctx, std::uint64_t seed, SimulatedDrive* out) 
   out->stats.odometry_distance_m = odometer.distance_m();
 }
 
+void count_fix(GpsCondition::State state, DriveStats* st) {
+  switch (state) {
+    case GpsCondition::State::kFix: ++st->gps_good; break;
+    case GpsCondition::State::kBlocked: ++st->gps_blocked; break;
+    case GpsCondition::State::kFloat: ++st->gps_float; break;
+    case GpsCondition::State::kMultipath: ++st->gps_multipath; break;
+    case GpsCondition::State::kDropout: ++st->gps_dropout; break;
+  }
+}
+
 void simulate_gps(const World& world, DriveContext& ctx, std::uint64_t seed, SimulatedDrive* out) {
   const DriveScenario& sc = ctx.scenario;
   NoiseStream noise(seed, sc.seed_stream, NoiseSource::kGps);
+  NoiseStream fault_noise(seed, sc.seed_stream, NoiseSource::kGpsFault);
+  const GpsFaultPlan faults(sc.gps_faults, fault_noise);
   const geo::LocalFrame frame(world.origin);
   const std::size_t n = event_count(ctx.duration_s, sc.gps.rate_hz);
   for (std::size_t k = 0; k < n; ++k) {
     const double t_rel = static_cast<double>(k) / sc.gps.rate_hz;
     const double s = std::min(ctx.speed.distance_at(t_rel), ctx.length_m);
     const bool open = gps_window_open(s, ctx.length_m, sc.gps_windows);
+    const GpsCondition c = faults.condition({k, n, s, ctx.length_m, t_rel, ctx.duration_s, open});
     out->drive.gps.push_back(
-        make_gps_fix(sc.start_time_s + t_rel, ctx.path.pose_at(s).translation(), open, sc.gps, frame, noise));
-    ++(open ? out->stats.gps_good : out->stats.gps_blocked);
+        make_gps_fix(sc.start_time_s + t_rel, ctx.path.pose_at(s).translation(), c, sc.gps, frame, noise, &fault_noise));
+    count_fix(c.state, &out->stats);
   }
   out->stats.gps_fixes = n;
 }

@@ -5,12 +5,15 @@
 // frame (x forward, y left); 180 degrees at 0.5 degree are 361 beams, both ends
 // included. A beam that hits nothing within max_range_m is written as
 // max_range_m + no_return_margin_m (readers treat any range >= max_range_m as "no return").
+// Moving objects are seen where they are at the scan's timestamp; foliage is drawn
+// against the static surface behind them, so movers never shift the foliage noise.
 #include <cstddef>
 #include <cstdint>
 
 #include "core/pose2.hpp"
 #include "core/sensor_data.hpp"
 #include "sim/foliage.hpp"
+#include "sim/movers.hpp"
 #include "sim/noise.hpp"
 #include "sim/raycast.hpp"
 #include "sim/world.hpp"
@@ -52,6 +55,7 @@ struct ScanStats {
   std::uint64_t beams = 0;
   std::uint64_t surface_returns = 0;  ///< walls, trunks
   std::uint64_t foliage_returns = 0;
+  std::uint64_t mover_returns = 0;    ///< pedestrians, cars
   std::uint64_t no_returns = 0;
 };
 
@@ -62,27 +66,36 @@ class LaserSimulator {
   const LaserConfig& config() const { return config_; }
   const BeamGeometry& beams() const { return beams_; }
 
-  /// One scan from a laser at `laser_pose` (map frame). The message's odometry pose and
-  /// mounting are left for the caller. Every beam draws one angle and one range noise
-  /// value whether or not it returns; stats (optional) are accumulated.
+  /// One scan from a laser at `laser_pose` (map frame) at log time timestamp_s (where
+  /// the movers are). The message's odometry pose and mounting are left for the
+  /// caller. Every beam draws one angle and one range noise value whether or not it
+  /// returns; stats (optional) are accumulated.
   LaserScan scan(const Pose2& laser_pose, double timestamp_s, LaserNoise& noise, ScanStats* stats = nullptr) const;
 
-  /// The exact (noise-free, foliage-free) range along one map-frame direction, or
-  /// no return; for tests and tools.
+  /// The exact (noise-free, foliage-free) range to the static world along one
+  /// map-frame direction, or no return: what a map of the world holds (no movers).
   RayHit cast(const Eigen::Vector2d& origin, double angle_rad) const;
+  /// The same with the movers where they are at timestamp_s (surface kMover when one
+  /// is nearer than the static world).
+  RayHit cast_at(const Eigen::Vector2d& origin, double angle_rad, double timestamp_s) const;
+
+  const std::vector<MoverTrack>& movers() const { return movers_; }
 
  private:
   struct Echo {
-    enum Kind { kNone, kSurface, kFoliage } kind = kNone;
+    enum Kind { kNone, kSurface, kFoliage, kMover } kind = kNone;
     double range_m = 0.0;
   };
-  /// What one beam meets first: a surface, foliage or nothing (exact, before noise).
-  Echo trace(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir, NoiseStream& foliage_noise) const;
+  /// What one beam meets first: a surface, foliage, a mover or nothing (exact, before
+  /// noise).
+  Echo trace(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir, const MoverSnapshot& movers,
+             NoiseStream& foliage_noise) const;
 
   LaserConfig config_;
   BeamGeometry beams_;
   Raycaster raycaster_;
   FoliageField foliage_;
+  std::vector<MoverTrack> movers_;
 };
 
 }  // namespace umbra::sim

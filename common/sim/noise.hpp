@@ -1,6 +1,6 @@
 #pragma once
 // Seeded noise streams for the simulator. Every noise source of a drive (range,
-// beam angle, foliage, odometry, GPS) draws from its own stream, so changing how much
+// beam angle, foliage, odometry, GPS, GPS faults) draws from its own stream, so changing how much
 // one source draws never shifts the numbers another one sees. The streams are
 // std::mt19937_64 seeded through std::seed_seq (both fully specified by the
 // standard), and the normal and exponential variates are computed here rather than by
@@ -18,6 +18,7 @@ enum class NoiseSource : std::uint32_t {
   kFoliage = 3,
   kOdometry = 4,
   kGps = 5,
+  kGpsFault = 6,  ///< float-fix noise and multipath directions
 };
 
 class NoiseStream {

@@ -12,11 +12,11 @@
 namespace umbra::sim {
 
 struct RayHit {
-  enum class Surface { kNone, kSegment, kCircle };
+  enum class Surface { kNone, kSegment, kCircle, kMover };
   bool hit = false;
   double range_m = std::numeric_limits<double>::infinity();  ///< distance from the ray origin
   Surface surface = Surface::kNone;
-  std::size_t index = 0;  ///< into the segments or the circles
+  std::size_t index = 0;  ///< into the segments or the circles (kMover: 0)
 };
 
 /// Distance along the ray origin + t * dir (dir unit) to the segment, or +infinity.

@@ -1,13 +1,15 @@
 #pragma once
 // The simulated world (Yang et al. 2011, section 5.1, Fig. 9): polygons for buildings
 // and walls, circles for tree trunks and pillars, foliage patches that return a beam
-// only sometimes. A horizontal slice at the laser's height, in the map frame (x east,
-// y north, metres from the geodetic origin).
+// only sometimes, and moving objects that only the laser sees. A horizontal slice at
+// the laser's height, in the map frame (x east, y north, metres from the geodetic
+// origin).
 #include <Eigen/Core>
 #include <string>
 #include <vector>
 
 #include "core/geodetic.hpp"
+#include "sim/path.hpp"
 
 namespace umbra::sim {
 
@@ -34,15 +36,36 @@ struct FoliagePatch {
   double return_rate_per_m = 0.5;  ///< 1/m
 };
 
+/// How a mover goes on once it has reached the end of its path.
+enum class MoverRepeat {
+  kOnce,          ///< it leaves the world there (and was not in it before its start time)
+  kBackAndForth,  ///< it turns round and walks (drives) back, retracing its speed profile, forever
+  kLoop,          ///< round a closed path again and again
+};
+
+/// A moving object (sim/movers.hpp samples its motion). Not part of the static
+/// world: only the laser sees it, at the scan's timestamp.
+struct Mover {
+  enum class Shape { kCircle, kBox };
+  Shape shape = Shape::kCircle;
+  double radius_m = 0.3;  ///< kCircle: a pedestrian
+  double length_m = 4.5;  ///< kBox: a car, along its heading, centred on its path
+  double width_m = 1.8;   ///< kBox
+  PathSpec path;          ///< open or closed; laps 1 (the repeat decides what follows the end)
+  std::vector<SpeedKnot> speed_profile{{0.0, 1.2}};
+  double start_time_s = 0.0;  ///< log timestamp at which it sets off from its path's start
+  MoverRepeat repeat = MoverRepeat::kOnce;
+};
+
 struct World {
   std::string name = "world";
   GeodeticPoint origin;  ///< of the east/north frame
   std::vector<Polygon> polygons;
   std::vector<Circle> circles;
   std::vector<FoliagePatch> foliage;
-  // Next issue: moving objects (pedestrians, cars on their own paths) go here as
-  // shapes with a trajectory; the ray caster keeps this static geometry in its grid
-  // and tests the few moving shapes per scan.
+  /// Pedestrians and cars: the ray caster keeps the static geometry above in its grid
+  /// and tests the few moving shapes per scan.
+  std::vector<Mover> movers;
 };
 
 /// A wall segment of the world.

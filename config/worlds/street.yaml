@@ -80,7 +80,11 @@ gps:
 # Defaults: start_time_s 100, laser_rate_hz 3, gps_entry_m 15, gps_exit_m 15 (map) /
 # 0 (loc), speed_profile [[0, 3.0]], corner_radius_m 10, lateral_offset_m 0, wave
 # amplitude_m 0, wavelength_m 100, phase_deg 0. |lateral_offset_m| + amplitude_m must
-# stay below corner_radius_m.
+# stay below corner_radius_m. A path with `closed: true` is a loop (every corner
+# rounded, the first too) driven `laps` times round (default 1; see cityloop.yaml).
+# A drive's `gps_faults` (float fixes, multipath jumps, dropouts) are documented in
+# street-gps-faults.yaml, moving objects (`movers:`) in street-movers.yaml; both build
+# on this file with `base: street.yaml` (its keys replace this file's, maps merge).
 drives:
   # Mapping drive: east along the street in the right-hand lane, ~1 km, GPS at the
   # entry and the exit (defaults: gps_entry_m 15, gps_exit_m 15). About one scan per

@@ -118,6 +118,28 @@ TEST_F(Simulate, SameSeedSameFilesOtherSeedOtherNoise) {
   }
 }
 
+TEST(SimulateWorlds, FaultsAndMoversAreReported) {
+  const fs::path dir = temp_dir("e");
+  const std::string worlds = std::string(UMBRA_SOURCE_DIR) + "/config/worlds/";
+  const fs::path err = dir.string() + ".err";
+  ASSERT_EQ(run("--world " + worlds + "street-gps-faults.yaml --out " + dir.string(), err), 0) << slurp(err);
+  std::string report = slurp(err);
+  EXPECT_NE(report.find("13 good, 15 float, 2 multipath, 0 dropout, 276 blocked"), std::string::npos) << report;
+  EXPECT_TRUE(fs::is_regular_file(dir / "street-gps-faults-map.log.gz"));
+  io::CarmenReadStats stats;
+  const Drive d = io::read_drive((dir / "street-gps-faults-map.log.gz").string(), {}, &stats);
+  EXPECT_EQ(stats.malformed, 0u);
+  std::size_t floats = 0;
+  for (const GpsFix& f : d.gps) floats += f.quality == 5;
+  EXPECT_EQ(floats, 15u);
+  ASSERT_EQ(run("--world " + worlds + "street-movers.yaml --out " + dir.string(), err), 0) << slurp(err);
+  report = slurp(err);
+  EXPECT_NE(report.find("45 movers"), std::string::npos) << report;
+  EXPECT_NE(report.find("% movers, "), std::string::npos) << report;
+  fs::remove_all(dir);
+  fs::remove(err);
+}
+
 TEST(SimulateUsage, BadInputExitsTwoWithAReason) {
   const fs::path dir = temp_dir("d");
   fs::create_directories(dir);

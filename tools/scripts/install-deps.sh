@@ -1,8 +1,16 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages umbra needs that are not yet on this machine.
+#   tools/scripts/install-deps.sh        build and test
+#   tools/scripts/install-deps.sh --ci   also clang and its libFuzzer / sanitizer runtimes,
+#                                        for tools/scripts/fuzz.sh (what .ci/run uses)
 set -euo pipefail
 packages=(build-essential cmake pkg-config libeigen3-dev libsuitesparse-dev libpcl-dev
           libgeographiclib-dev libyaml-cpp-dev libgtest-dev zlib1g-dev)
+case "${1:-}" in
+  "") ;;
+  --ci) packages+=(clang libclang-rt-14-dev) ;;
+  *) echo "usage: $0 [--ci]" >&2; exit 2 ;;
+esac
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

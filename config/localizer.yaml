@@ -1,0 +1,264 @@
+# umbra localizer configuration (build/bin/localizer --print-config)
+# Every key with its default, unit and allowed range. Unknown keys and
+# out-of-range values are rejected. Override with --config FILE or --set key=value.
+
+mounting:
+  # laser position ahead of the robot origin (log PARAM lines win) [m] ([-20.0, 20.0])
+  laser_x_m: 0.0
+  # laser position left of the robot origin [m] ([-20.0, 20.0])
+  laser_y_m: 0.0
+  # laser yaw relative to the robot [rad] ([-3.15, 3.15])
+  laser_heading_rad: 0.0
+
+laser:
+  # returns closer than this are the vehicle itself or noise [m] ([0.0, 10.0])
+  min_range_m: 0.1
+  # returns at or beyond min(this, the scan's max range) mean no return [m] ([0.5, 1000.0])
+  max_range_m: 80.0
+
+clustering:
+  # adaptive breakpoint: shallowest incidence angle still seen as one surface [deg] ([1.0, 89.0])
+  grazing_angle_deg: 10.0
+  # range noise sigma of the laser (breakpoint adds 3 sigma) [m] ([0.0, 1.0])
+  range_noise_m: 0.03
+  # consecutive points closer than this never split a cluster [m] ([0.0, 10.0])
+  min_break_distance_m: 0.1
+  # a longer run of beams without return always splits a cluster [beams] ([0.0, 100.0])
+  max_missing_beams: 2
+  # clusters with fewer points are removed (paper: 5) [points] ([1.0, 1000.0])
+  min_points: 5
+
+normals:
+  # neighbours on each side used for a point's line fit [points] ([1.0, 50.0])
+  half_window: 3
+  # neighbours farther than this from the point are not used [m] ([0.01, 100.0])
+  max_neighbour_distance_m: 1.0
+  # fewer neighbours: the point gets no normal and is dropped [points] ([1.0, 100.0])
+  min_neighbours: 2
+  # points whose line fit error exceeds this are dropped (high curvature, noise) [m] ([0.0, 10.0])
+  max_fit_error_m: 0.075
+
+foliage:
+  # remove clusters that look like foliage (true | false)
+  enabled: true
+  # laser range noise sigma: the jitter a smooth surface shows head-on [m] ([0.0, 1.0])
+  range_noise_m: 0.03
+  # laser bearing noise sigma: adds r tan(incidence) sigma to the expected jitter [deg] ([0.0, 5.0])
+  bearing_noise_deg: 0.0
+  # incidence angle at which tan(incidence) is capped [deg] ([0.0, 89.9])
+  max_incidence_deg: 80.0
+  # a cluster jittering or rough beyond this many times the expected jitter is foliage ... ([1.0, 100.0])
+  max_noise_ratio: 3.0
+  # ... and beyond this [m] ([0.0, 10.0])
+  min_foliage_jitter_m: 0.08
+  # a blob: spread across its principal axis above this ... [m] ([0.0, 100.0])
+  min_blob_minor_spread_m: 0.15
+  # ... and minor / major spread above this ... ([0.0, 1.0])
+  min_blob_ratio: 0.6
+  # ... and roughness at least this is foliage [m] ([0.0, 10.0])
+  min_blob_roughness_m: 0.03
+
+scan:
+  # thin clusters so kept points are at least this far apart (0 = keep all) [m] ([0.0, 10.0])
+  min_point_spacing_m: 0.0
+
+odometry:
+  # odometry translation error (1 sigma) per metre travelled [m/m] ([0.0, 10.0])
+  translation_sigma_per_m: 0.03
+  # odometry heading error per radian turned [rad/rad] ([0.0, 10.0])
+  rotation_sigma_per_rad: 0.05
+  # odometry heading error per metre travelled [rad/m] ([0.0, 10.0])
+  rotation_sigma_per_m: 0.005
+  # floor per increment [m] ([0.0, 10.0])
+  min_translation_sigma_m: 0.01
+  # floor per increment [rad] ([0.0, 1.0])
+  min_rotation_sigma_rad: 0.002
+  # scans and fixes farther in time from any odometry message are dropped [s] ([0.0, 3600.0])
+  max_gap_s: 5.0
+
+icp:
+  # error metric: the paper's point_to_point closed form, or point_to_line (point_to_point | point_to_line)
+  metric: point_to_line
+  # more iterations than this: untrusted (paper: 30) [count] ([1.0, 1000.0])
+  max_iterations: 30
+  # fewer final correspondences: untrusted (paper: 25) [count] ([3.0, 1e+05])
+  min_correspondences: 25
+  # correspondence gate and prediction trust test, in sigmas of the prediction [sigma] ([0.5, 20.0])
+  gate_sigmas: 3.0
+  # smallest correspondence search radius [m] ([0.0, 100.0])
+  min_gate_m: 0.25
+  # largest correspondence search radius [m] ([0.01, 100.0])
+  max_gate_m: 5.0
+  # corresponding points' normals must agree within this [deg] ([0.0, 180.0])
+  max_normal_angle_deg: 45.0
+  # use the paper's M-estimator weights (else all weights 1) (true | false)
+  m_estimator: true
+  # converged when an iteration moves less than this ... [m] ([1e-09, 1.0])
+  convergence_translation_m: 1e-04
+  # ... and turns less than this [rad] ([1e-10, 1.0])
+  convergence_rotation_rad: 1e-05
+  # ... or when a step is shorter than this fraction of the estimate's own sigma [sigma] ([0.0, 1.0])
+  convergence_sigma_fraction: 0.01
+  # directions with less than this share of the strongest information are unconstrained ([0.0, 1.0])
+  degeneracy_ratio: 0.002
+  # multiplies the estimated covariance ([0.001, 1e+06])
+  covariance_scale: 1.0
+  # covariance floor, translation [m] ([0.0, 10.0])
+  min_sigma_translation_m: 0.005
+  # covariance floor, rotation [rad] ([0.0, 1.0])
+  min_sigma_rotation_rad: 5e-04
+  # sigma reported along an unconstrained direction [m] ([0.01, 1e+06])
+  unconstrained_sigma_m: 100.0
+  # final pairs closer than this count as inliers (match verification) [m] ([0.0, 100.0])
+  inlier_distance_m: 0.15
+
+matching:
+  # map frames tried per scan at most, nearest scan centre first [frames] ([1.0, 50.0])
+  candidate_frames: 5
+  # verified matches (against different frames) combined per scan at most [frames] ([1.0, 50.0])
+  fuse_frames: 3
+  # verified matches of one scan agree when their positions differ by less than this ... [m] ([0.0, 100.0])
+  consistency_translation_m: 0.2
+  # ... and their headings by less than this; a match the others contradict is dropped [rad] ([0.0, 3.2])
+  consistency_rotation_rad: 0.035
+  # no map frame centre this close to the scan centre: outside the map [m] ([0.1, 1000.0])
+  max_centre_distance_m: 15.0
+  # a match explaining less of the scan is not verified (the next frame is tried) ([0.0, 1.0])
+  min_inlier_ratio: 0.3
+  # floor of the ICP prior's translation sigma (from the predicted covariance) [m] ([0.0, 100.0])
+  min_prior_sigma_translation_m: 0.1
+  # floor of the ICP prior's rotation sigma [rad] ([0.0, 3.2])
+  min_prior_sigma_rotation_rad: 0.02
+  # cap of the ICP prior's translation sigma (wider: the recovery search's job) [m] ([0.0, 100.0])
+  max_prior_sigma_translation_m: 1.0
+  # cap of the ICP prior's rotation sigma [rad] ([0.0, 3.2])
+  max_prior_sigma_rotation_rad: 0.2
+
+ukf:
+  # sigma point spread of the scaled unscented transform ([1e-04, 1.0])
+  alpha: 1.0
+  # prior knowledge of the distribution (2: Gaussian) ([0.0, 10.0])
+  beta: 2.0
+  # secondary scaling (3 + kappa must stay positive) ([-2.9, 100.0])
+  kappa: 0.0
+  # innovations with a larger squared Mahalanobis distance are rejected (3 dof: 11.34 = 99 %, 16.27 = 99.9 %) ([0.1, 1e+09])
+  gate_chi2: 16.27
+
+fusion:
+  # prediction between scans: the odometry's relative pose (eq. 5 for arc-shaped steps), or eq. 5 from ds, dr (relative_pose | arc)
+  process_model: relative_pose
+  # the ICP covariance times this is the UKF's measurement noise ([0.001, 1e+06])
+  measurement_covariance_scale: 4.0
+  # uncertainty of a map frame's position, added to every match's noise (with the frame's covariance) [m] ([0.0, 100.0])
+  map_sigma_translation_m: 0.03
+  # ... and of its heading [rad] ([0.0, 3.2])
+  map_sigma_rotation_rad: 0.006
+  # measurement noise of an untrusted match (section 2's tests failed): very large [m] ([1.0, 1e+09])
+  untrusted_sigma_m: 1000.0
+  # ... and of its heading [rad] ([1.0, 1e+09])
+  untrusted_sigma_rad: 1000.0
+  # scans in a row without an accepted match before the status is lost [scans] ([1.0, 1e+06])
+  lost_after_scans: 25
+  # position 1-sigma above this: lost [m] ([0.01, 1e+06])
+  lost_sigma_m: 1.0
+  # scans with a larger share of NaN / invalid ranges are not matched (the filter only predicts) ([0.0, 1.0])
+  max_invalid_beam_ratio: 0.0
+  # matchable scans that must each verify after a re-acquisition jump before the status is matched [scans] ([1.0, 1000.0])
+  confirm_scans: 3
+  # scans that fail to confirm a re-acquisition jump, at most; one more and the jump is undone [scans] ([0.0, 1000.0])
+  probation_max_misses: 1
+  # scans with fewer preprocessed points are not matched [points] ([1.0, 1e+05])
+  min_scan_points: 20
+
+recovery:
+  correlative:
+    # correlative search: finest translation step and grid cell [m] ([0.005, 10.0])
+    resolution_m: 0.1
+    # likelihood field blur [m] ([0.001, 10.0])
+    sigma_m: 0.15
+    # branch-and-bound pyramid levels [count] ([1.0, 12.0])
+    levels: 5
+    # source points farther than this are left out [m] ([0.1, 1000.0])
+    max_source_range_m: 20.0
+    # the source is thinned to at most this many [points] ([1.0, 1e+05])
+    max_source_points: 200
+    # mean likelihood below this: no match ([0.0, 1.0])
+    min_score: 0.6
+  # the map's points are thinned to one per cell for the search [m] ([0.01, 10.0])
+  cloud_cell_m: 0.1
+  # fewer map points around the prediction: no search on this scan [points] ([1.0, 1e+06])
+  min_reference_points: 50
+  # first search window, +- about the dead-reckoned prediction [m] ([0.01, 1000.0])
+  start_translation_m: 1.0
+  # first rotation window, +- [rad] ([0.001, 3.2])
+  start_rotation_rad: 0.25
+  # window factor after each failed round ([1.01, 10.0])
+  growth: 2.0
+  # widest translation window, +- [m] ([0.01, 1000.0])
+  max_translation_m: 8.0
+  # widest rotation window, +- [rad] ([0.001, 3.2])
+  max_rotation_rad: 3.141592653589793
+  # wider rotation windows are split into parts searched on successive scans (one search per scan) [rad] ([0.001, 3.2])
+  max_rotation_per_search_rad: 0.5
+  # cap of the translation window once grown by the lever arm of the heading hypotheses [m] ([0.01, 1000.0])
+  max_window_m: 16.0
+  # a search that went this far from where it began takes a new anchor [m] ([0.0, 1e+06])
+  reanchor_distance_m: 50.0
+  # ICP prior sigma about a correlative hit [m] ([0.001, 100.0])
+  refine_sigma_translation_m: 0.2
+  # ... and its rotation [rad] ([1e-04, 3.2])
+  refine_sigma_rotation_rad: 0.03
+  # a re-acquisition must explain this much of the scan (with ICP trusted) ([0.0, 1.0])
+  min_inlier_ratio: 0.6
+  # verified map frames that must agree on a re-acquisition (fewer when fewer are in reach) [frames] ([1.0, 50.0])
+  min_agreeing_frames: 2
+  # a re-acquired pose must be this well constrained (ICP 1-sigma) in every direction ... [m] ([0.001, 100.0])
+  max_sigma_translation_m: 0.25
+  # ... and in heading [rad] ([1e-04, 3.2])
+  max_sigma_rotation_rad: 0.02
+
+gps:
+  # weakest GGA fix quality accepted (rtk_fixed | rtk_float | dgps | gps)
+  weakest_quality: rtk_float
+  # fixes with a larger HDOP are not used ([0.1, 100.0])
+  max_hdop: 2.0
+  # fixes with fewer satellites are not used [count] ([0.0, 64.0])
+  min_satellites: 5
+  # 1-sigma horizontal error of an RTK fixed fix [m] ([1e-04, 100.0])
+  sigma_rtk_fixed_m: 0.02
+  # ... of an RTK float fix [m] ([1e-04, 100.0])
+  sigma_rtk_float_m: 0.3
+  # ... of a DGPS fix [m] ([1e-04, 100.0])
+  sigma_dgps_m: 0.8
+  # ... of a plain GPS fix [m] ([1e-04, 1000.0])
+  sigma_gps_m: 3.0
+
+gps_init:
+  # accepted fixes needed before the start [fixes] ([2.0, 10000.0])
+  min_fixes: 3
+  # the heading fit uses the first this many fixes at most [fixes] ([2.0, 10000.0])
+  max_fixes: 30
+  # the odometry track must span this much [m] ([0.0, 10000.0])
+  min_extent_m: 3.0
+  # fit residual (RMS) above this: wait for more fixes [m] ([0.0, 1000.0])
+  max_rms_m: 0.25
+  # GPS antenna position in the robot frame [x forward, y left] [m] (2 numbers [x, y])
+  antenna_in_robot_m: [0.0, 0.0]
+  # inflates the fit's covariance (odometry errors over the window) ([0.01, 1e+06])
+  covariance_scale: 4.0
+  # floor of the start's position sigma [m] ([0.0, 100.0])
+  min_sigma_translation_m: 0.05
+  # floor of the start's heading sigma [rad] ([0.0, 3.2])
+  min_sigma_rotation_rad: 0.01
+
+initial_pose:
+  # 1-sigma of an --initial-pose / --initial-pose-xy position [m] ([0.001, 1000.0])
+  sigma_translation_m: 0.5
+  # ... and of its heading [rad] ([1e-04, 3.2])
+  sigma_rotation_rad: 0.1
+
+compare:
+  # --compare-map-matching: ICP prior sigma about the last match moved by odometry [m] ([0.001, 100.0])
+  prior_sigma_translation_m: 0.3
+  # ... and its rotation [rad] ([1e-04, 3.2])
+  prior_sigma_rotation_rad: 0.05

@@ -1,0 +1,5 @@
+base: &b
+  max_iterations: 20
+icp: *b
+icp2:
+  <<: *b

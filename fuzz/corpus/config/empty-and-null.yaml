@@ -1,0 +1,4 @@
+---
+icp:
+  max_iterations:
+...

@@ -1,0 +1,277 @@
+# umbra mapper configuration (build/bin/mapper --print-config)
+# Every key with its default, unit and allowed range. Unknown keys and
+# out-of-range values are rejected. Override with --config FILE or --set key=value.
+
+mounting:
+  # laser position ahead of the robot origin (log PARAM lines win) [m] ([-20.0, 20.0])
+  laser_x_m: 0.0
+  # laser position left of the robot origin [m] ([-20.0, 20.0])
+  laser_y_m: 0.0
+  # laser yaw relative to the robot [rad] ([-3.15, 3.15])
+  laser_heading_rad: 0.0
+
+laser:
+  # returns closer than this are the vehicle itself or noise [m] ([0.0, 10.0])
+  min_range_m: 0.1
+  # returns at or beyond min(this, the scan's max range) mean no return [m] ([0.5, 1000.0])
+  max_range_m: 80.0
+
+clustering:
+  # adaptive breakpoint: shallowest incidence angle still seen as one surface [deg] ([1.0, 89.0])
+  grazing_angle_deg: 10.0
+  # range noise sigma of the laser (breakpoint adds 3 sigma) [m] ([0.0, 1.0])
+  range_noise_m: 0.03
+  # consecutive points closer than this never split a cluster [m] ([0.0, 10.0])
+  min_break_distance_m: 0.1
+  # a longer run of beams without return always splits a cluster [beams] ([0.0, 100.0])
+  max_missing_beams: 2
+  # clusters with fewer points are removed (paper: 5) [points] ([1.0, 1000.0])
+  min_points: 5
+
+normals:
+  # neighbours on each side used for a point's line fit [points] ([1.0, 50.0])
+  half_window: 3
+  # neighbours farther than this from the point are not used [m] ([0.01, 100.0])
+  max_neighbour_distance_m: 1.0
+  # fewer neighbours: the point gets no normal and is dropped [points] ([1.0, 100.0])
+  min_neighbours: 2
+  # points whose line fit error exceeds this are dropped (high curvature, noise) [m] ([0.0, 10.0])
+  max_fit_error_m: 0.075
+
+foliage:
+  # remove clusters that look like foliage (true | false)
+  enabled: true
+  # laser range noise sigma: the jitter a smooth surface shows head-on [m] ([0.0, 1.0])
+  range_noise_m: 0.03
+  # laser bearing noise sigma: adds r tan(incidence) sigma to the expected jitter [deg] ([0.0, 5.0])
+  bearing_noise_deg: 0.0
+  # incidence angle at which tan(incidence) is capped [deg] ([0.0, 89.9])
+  max_incidence_deg: 80.0
+  # a cluster jittering or rough beyond this many times the expected jitter is foliage ... ([1.0, 100.0])
+  max_noise_ratio: 3.0
+  # ... and beyond this [m] ([0.0, 10.0])
+  min_foliage_jitter_m: 0.08
+  # a blob: spread across its principal axis above this ... [m] ([0.0, 100.0])
+  min_blob_minor_spread_m: 0.15
+  # ... and minor / major spread above this ... ([0.0, 1.0])
+  min_blob_ratio: 0.6
+  # ... and roughness at least this is foliage [m] ([0.0, 10.0])
+  min_blob_roughness_m: 0.03
+
+scan:
+  # thin clusters so kept points are at least this far apart (0 = keep all) [m] ([0.0, 10.0])
+  min_point_spacing_m: 0.0
+
+frames:
+  # a new map frame after this much travel ... [m] ([0.0, 100.0])
+  min_travel_m: 1.0
+  # ... or this much turn [deg] ([0.0, 360.0])
+  min_turn_deg: 10.0
+  # scans with fewer preprocessed points are skipped [points] ([3.0, 1e+05])
+  min_points: 30
+
+odometry:
+  # odometry translation error (1 sigma) per metre travelled [m/m] ([0.0, 10.0])
+  translation_sigma_per_m: 0.03
+  # odometry heading error per radian turned [rad/rad] ([0.0, 10.0])
+  rotation_sigma_per_rad: 0.05
+  # odometry heading error per metre travelled [rad/m] ([0.0, 10.0])
+  rotation_sigma_per_m: 0.005
+  # floor per increment [m] ([0.0, 10.0])
+  min_translation_sigma_m: 0.01
+  # floor per increment [rad] ([0.0, 1.0])
+  min_rotation_sigma_rad: 0.002
+  # scans and fixes farther in time from any odometry message are dropped [s] ([0.0, 3600.0])
+  max_gap_s: 5.0
+
+icp:
+  # error metric: the paper's point_to_point closed form, or point_to_line (point_to_point | point_to_line)
+  metric: point_to_line
+  # more iterations than this: untrusted (paper: 30) [count] ([1.0, 1000.0])
+  max_iterations: 30
+  # fewer final correspondences: untrusted (paper: 25) [count] ([3.0, 1e+05])
+  min_correspondences: 25
+  # correspondence gate and prediction trust test, in sigmas of the prediction [sigma] ([0.5, 20.0])
+  gate_sigmas: 3.0
+  # smallest correspondence search radius [m] ([0.0, 100.0])
+  min_gate_m: 0.25
+  # largest correspondence search radius [m] ([0.01, 100.0])
+  max_gate_m: 5.0
+  # corresponding points' normals must agree within this [deg] ([0.0, 180.0])
+  max_normal_angle_deg: 45.0
+  # use the paper's M-estimator weights (else all weights 1) (true | false)
+  m_estimator: true
+  # converged when an iteration moves less than this ... [m] ([1e-09, 1.0])
+  convergence_translation_m: 1e-04
+  # ... and turns less than this [rad] ([1e-10, 1.0])
+  convergence_rotation_rad: 1e-05
+  # ... or when a step is shorter than this fraction of the estimate's own sigma [sigma] ([0.0, 1.0])
+  convergence_sigma_fraction: 0.01
+  # directions with less than this share of the strongest information are unconstrained ([0.0, 1.0])
+  degeneracy_ratio: 0.002
+  # multiplies the estimated covariance ([0.001, 1e+06])
+  covariance_scale: 1.0
+  # covariance floor, translation [m] ([0.0, 10.0])
+  min_sigma_translation_m: 0.005
+  # covariance floor, rotation [rad] ([0.0, 1.0])
+  min_sigma_rotation_rad: 5e-04
+  # sigma reported along an unconstrained direction [m] ([0.01, 1e+06])
+  unconstrained_sigma_m: 100.0
+  # final pairs closer than this count as inliers (match verification) [m] ([0.0, 100.0])
+  inlier_distance_m: 0.15
+
+network:
+  # registration covariances are inflated by this before entering the network ([0.001, 1e+06])
+  icp_covariance_scale: 4.0
+  # tie consecutive frames by odometry too (true | false)
+  odometry_constraints: true
+  # Cauchy kernel scale on registration constraints [sigma] ([0.01, 1000.0])
+  robust_scale: 3.0
+  # registration constraints further than this from the solution are dropped and the map solved again [sigma] ([0.1, 1e+06])
+  max_mahalanobis: 4.0
+  # rescale registration and odometry covariances to their residuals (variance components) (true | false)
+  calibrate_covariances: true
+  # variance component rounds at most [count] ([0.0, 20.0])
+  calibration_rounds: 3
+  sequential:
+    # register each frame with this many predecessors [frames] ([1.0, 100.0])
+    neighbours: 3
+    # the link to the previous frame registers against a local map of this many frames (1: pairwise) [frames] ([1.0, 100.0])
+    submap_frames: 5
+    # further links along the same pass at these gaps [frames] (list of frame gaps, each >= 1 ([] for none))
+    long_gaps: [5, 8, 13, 21, 34]
+    # long links only while the path between the frames is shorter than this [m] ([0.0, 10000.0])
+    max_long_link_m: 40.0
+    # prediction sigma of a long link ... [m] ([0.001, 100.0])
+    long_sigma_translation_m: 0.1
+    # ... growing with the path [m/m] ([0.0, 1.0])
+    long_sigma_translation_per_m: 0.01
+    # rotation sigma of a long link ... [deg] ([0.001, 180.0])
+    long_sigma_rotation_deg: 0.5
+    # ... growing with the path [deg/m] ([0.0, 10.0])
+    long_sigma_rotation_deg_per_m: 0.02
+    # sequential matches explaining less of the scan are not used ([0.0, 1.0])
+    min_inlier_ratio: 0.3
+  loops:
+    # close loops while building the network (true | false)
+    enabled: true
+    # frames closer in sequence are not loop candidates [frames] ([1.0, 1e+05])
+    min_index_gap: 10
+    # loop search radius right after a closure ... [m] ([0.0, 1000.0])
+    base_radius_m: 5.0
+    # ... growing with the travel since the last closure [m/m] ([0.0, 1.0])
+    radius_per_m: 0.02
+    # largest loop search radius [m] ([0.0, 1000.0])
+    max_radius_m: 30.0
+    # scan centres farther apart than this do not overlap [m] ([0.0, 1000.0])
+    max_centre_distance_m: 15.0
+    # loop candidates per frame [frames] ([0.0, 100.0])
+    max_candidates: 3
+    # candidates closer in index are one visit [frames] ([1.0, 1e+05])
+    visit_gap: 10
+    # prediction sigma of a loop match right after a closure ... [m] ([0.001, 100.0])
+    base_sigma_translation_m: 0.3
+    # ... growing with travel [m/m] ([0.0, 1.0])
+    sigma_translation_per_m: 0.01
+    # rotation sigma likewise ... [deg] ([0.001, 180.0])
+    base_sigma_rotation_deg: 2.0
+    # ... growing with travel [deg/m] ([0.0, 10.0])
+    sigma_rotation_deg_per_m: 0.02
+    # cap of the translation sigma [m] ([0.001, 1000.0])
+    max_sigma_translation_m: 8.0
+    # cap of the rotation sigma [deg] ([0.001, 180.0])
+    max_sigma_rotation_deg: 15.0
+    # a loop match must explain this share of the scan ([0.0, 1.0])
+    min_inlier_ratio: 0.5
+    # re-optimise the network when a closure corrects a frame by more than this [m] ([0.0, 100.0])
+    reoptimise_correction_m: 0.2
+    # above this prediction sigma a correlative search seeds the loop match [m] ([0.0, 1000.0])
+    correlative_above_sigma_m: 0.3
+    # ICP prediction sigma after the correlative search [m] ([0.001, 100.0])
+    refine_sigma_translation_m: 0.2
+    # and its rotation sigma [deg] ([0.001, 180.0])
+    refine_sigma_rotation_deg: 1.5
+    correlative:
+      # correlative search: finest translation step and grid cell [m] ([0.005, 10.0])
+      resolution_m: 0.2
+      # likelihood field blur [m] ([0.001, 10.0])
+      sigma_m: 0.2
+      # branch-and-bound pyramid levels [count] ([1.0, 12.0])
+      levels: 5
+      # source points farther than this are left out [m] ([0.1, 1000.0])
+      max_source_range_m: 40.0
+      # the source is thinned to at most this many [points] ([1.0, 1e+05])
+      max_source_points: 200
+      # mean likelihood below this: no match ([0.0, 1.0])
+      min_score: 0.45
+    # closures correcting the estimate by more than this wait for agreeing closures of other frames [m] ([0.0, 1000.0])
+    group_above_correction_m: 0.5
+    # agreeing closures needed [closures] ([1.0, 100.0])
+    group_size: 3
+    # pending closures older than this are dropped [frames] ([1.0, 1e+05])
+    group_window_frames: 10
+    # corrections agree within this ... [m] ([0.0, 100.0])
+    group_tolerance_m: 0.5
+    # ... and this [deg] ([0.0, 180.0])
+    group_tolerance_deg: 2.0
+  dense:
+    # register every remaining overlapping pair before the final solve (true | false)
+    enabled: true
+    # register, solve and repeat from the better poses [count] ([0.0, 20.0])
+    passes: 2
+    # pairs of frames closer than this ... [m] ([0.0, 1000.0])
+    radius_m: 10.0
+    # ... with scan centres closer than this [m] ([0.0, 1000.0])
+    max_centre_distance_m: 15.0
+    # at most this many per frame, one per visit [frames] ([0.0, 100.0])
+    max_per_frame: 6
+    # prediction sigma of the optimised poses [m] ([0.001, 100.0])
+    sigma_translation_m: 0.2
+    # rotation sigma likewise [deg] ([0.001, 180.0])
+    sigma_rotation_deg: 2.0
+
+gps:
+  # weakest GGA fix quality accepted (rtk_fixed | rtk_float | dgps | gps)
+  weakest_quality: rtk_float
+  # fixes with a larger HDOP are not used ([0.1, 100.0])
+  max_hdop: 2.0
+  # fixes with fewer satellites are not used [count] ([0.0, 64.0])
+  min_satellites: 5
+  # 1-sigma horizontal error of an RTK fixed fix [m] ([1e-04, 100.0])
+  sigma_rtk_fixed_m: 0.02
+  # ... of an RTK float fix [m] ([1e-04, 100.0])
+  sigma_rtk_float_m: 0.3
+  # ... of a DGPS fix [m] ([1e-04, 100.0])
+  sigma_dgps_m: 0.8
+  # ... of a plain GPS fix [m] ([1e-04, 1000.0])
+  sigma_gps_m: 3.0
+  # fixes: each fix constrains a frame's position; poses: entry and exit window poses anchor their frames; paper: entry pose anchors, eq. (3)-(4) ties the exit to it (fixes | poses | paper)
+  mode: fixes
+  # GPS antenna position in the robot frame [x forward, y left] [m] (2 numbers [x, y])
+  antenna_in_robot_m: [0.0, 0.0]
+  # a fix farther in time from every map frame is not used [s] ([0.0, 60.0])
+  max_time_to_frame_s: 2.5
+  # fixes further apart start a new GPS window [s] ([0.0, 1e+06])
+  window_gap_s: 20.0
+  # a window must span this much travel to give a heading [m] ([0.0, 1000.0])
+  min_window_extent_m: 2.0
+  # fixes farther than this from their window's rigid fit to the odometry track are multipath [sigma] ([1.0, 1000.0])
+  outlier_sigmas: 5.0
+  # ... and farther than this [m] ([0.0, 1000.0])
+  min_outlier_m: 0.5
+  # Cauchy kernel on the GPS constraints [sigma] ([0.01, 1000.0])
+  robust_scale: 10.0
+
+optimizer:
+  # Lu-Milios re-linearisation rounds at most [count] ([1.0, 100.0])
+  max_rounds: 10
+  # converged when no pose moves more than this in a round ... [m] ([1e-12, 1.0])
+  convergence_translation_m: 1e-06
+  # ... nor turns more than this [rad] ([1e-14, 1.0])
+  convergence_heading_rad: 1e-08
+  # marginal covariance of every map frame (true | false)
+  compute_covariances: true
+
+output:
+  # width of the map picture (0: none) [px] ([0.0, 20000.0])
+  picture_width_px: 1600

@@ -1,0 +1,2 @@
+icp:
+  max_iteration: 30
