@@ -99,6 +99,12 @@ icp:
   convergence_rotation_rad: 1e-05
   # ... or when a step is shorter than this fraction of the estimate's own sigma [sigma] ([0.0, 1.0])
   convergence_sigma_fraction: 0.01
+  # probe the cost this far along the weakest and strongest directions to measure real information (0: off) [m] ([0.0, 10.0])
+  probe_step_m: 0.3
+  # a weakest direction whose probed cost rises less than this share of the strongest is unconstrained ([0.0, 1.0])
+  unconstrained_probe_ratio: 0.05
+  # the weakest direction is unconstrained when a probe step along it lowers the cost by this share of the strongest direction's rise ([0.0, 1.0])
+  off_minimum_fraction: 0.01
   # directions with less than this share of the strongest information are unconstrained ([0.0, 1.0])
   degeneracy_ratio: 0.002
   # multiplies the estimated covariance ([0.001, 1e+06])

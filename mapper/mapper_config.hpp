@@ -10,6 +10,14 @@
 namespace umbra::mapper {
 
 struct MapperConfig {
+  MapperConfig() {
+    // The network's many overlapping links and its outlier pruning use weak-but-real
+    // registration along corridors well; capping each link by the probe cost accuracy
+    // (simulated street 0.116 -> 0.163 m RMS, freiburg-campus 0.386 -> 0.408 m), so the
+    // mapper keeps the linearised information. The localizer, which fuses single
+    // matches, keeps the probe on.
+    mapping.icp.probe_step_m = 0.0;
+  }
   config::MountingConfig mounting;
   scan::PreprocessConfig scan;
   mapping::FrameSelectionConfig frames;

@@ -28,6 +28,13 @@ void bind(ParamSet& p, const std::string& prefix, registration::IcpConfig& c) {
   p.add(k + "convergence_rotation_rad", &c.convergence_rotation_rad, {1e-10, 1.0}, "rad", "... and turns less than this");
   p.add(k + "convergence_sigma_fraction", &c.convergence_sigma_fraction, {0.0, 1.0}, "sigma",
         "... or when a step is shorter than this fraction of the estimate's own sigma");
+  p.add(k + "probe_step_m", &c.probe_step_m, {0.0, 10.0}, "m",
+        "probe the cost this far along the weakest and strongest directions to measure real information (0: off)");
+  p.add(k + "unconstrained_probe_ratio", &c.unconstrained_probe_ratio, {0.0, 1.0}, "",
+        "a weakest direction whose probed cost rises less than this share of the strongest is unconstrained");
+  p.add(k + "off_minimum_fraction", &c.off_minimum_fraction, {0.0, 1.0}, "",
+        "the weakest direction is unconstrained when a probe step along it lowers the cost by this share of the "
+        "strongest direction's rise");
   p.add(k + "degeneracy_ratio", &c.degeneracy_ratio, {0.0, 1.0}, "",
         "directions with less than this share of the strongest information are unconstrained");
   p.add(k + "covariance_scale", &c.covariance_scale, {1e-3, 1e6}, "", "multiplies the estimated covariance");

@@ -109,7 +109,24 @@ IcpResult align(const ReferenceScan& reference, const ScanPoints& source, const 
   const Information info = accumulate(reference, source, pairs, pose, config.metric);
   if (info.weight_sum > 0.0) {
     result.rms_residual_m = std::sqrt(info.weighted_sq_sum / (info.weight_sum * info.residual_dims));
-    const CovarianceResult cov = estimate_covariance(info, lever, config);
+    const DirectionProbe probe =
+        probe_directions(reference, source, pose, prior, info, lever, result.rms_residual_m, config);
+    result.probe_ratio = probe.ratio;
+    const double cap = !probe.probed ? std::numeric_limits<double>::infinity()
+                       : probe.off_minimum || probe.ratio < config.unconstrained_probe_ratio
+                           ? 0.0
+                           : probe.ratio * probe.strongest_eigenvalue;
+    const CovarianceResult cov = estimate_covariance(info, lever, config, cap);
+    result.information_ratio = cov.information_ratio;
+    if (cov.degenerate) {
+      // Nothing holds the estimate along the weakest direction: keep the prediction there.
+      const Eigen::Vector3d u = cov.weakest_direction;  // scaled space (x, y, lever * heading)
+      const Eigen::Vector3d delta(pose.x - prior.guess.x, pose.y - prior.guess.y,
+                                  lever * angle_diff(pose.heading, prior.guess.heading));
+      const Eigen::Vector3d kept = delta - u.dot(delta) * u;
+      result.pose = pose = Pose2(prior.guess.x + kept.x(), prior.guess.y + kept.y(),
+                                 wrap_angle(prior.guess.heading + kept.z() / lever));
+    }
     result.covariance = cov.covariance;
     result.degenerate = cov.degenerate;
     result.degenerate_direction = cov.weakest_direction;

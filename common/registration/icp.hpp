@@ -46,6 +46,18 @@ struct IcpConfig {
   double min_sigma_rotation_rad = 0.0005;
   double unconstrained_sigma_m = 100.0;  ///< sigma reported along an unconstrained direction
   double inlier_distance_m = 0.15;       ///< residual below which a final pair counts as an inlier
+  /// Along a corridor the linearised information is curvature of noise, not structure:
+  /// ICP does not come back from an offset along it. After convergence the cost (a
+  /// truncated quadratic, correspondences found afresh) is probed at +-probe_step_m along
+  /// the weakest and the strongest directions; the weakest direction keeps at most
+  /// (its rise / the strongest's rise) times the strongest information (0: no probe).
+  double probe_step_m = 0.3;
+  /// The weakest direction is unconstrained (the estimate stays the prediction along
+  /// it) when its cost rises less than unconstrained_probe_ratio of the strongest
+  /// direction's, or when a step along it lowers the cost by more than
+  /// off_minimum_fraction of that rise (ICP did not reach the minimum there).
+  double unconstrained_probe_ratio = 0.05;
+  double off_minimum_fraction = 0.01;
 };
 
 /// The prediction (from odometry or the current map estimate) that starts ICP and
@@ -77,6 +89,10 @@ struct IcpResult {
   double rms_residual_m = 0.0;   ///< weighted, final iteration
   double overlap = 0.0;          ///< correspondences / source points
   double inlier_ratio = 0.0;     ///< final pairs with residual < inlier_distance_m / source points
+  /// Weakest / strongest information (scaled units, after the probe); below
+  /// IcpConfig::degeneracy_ratio the weakest direction is unconstrained.
+  double information_ratio = 1.0;
+  double probe_ratio = 1.0;  ///< cost rise along the weakest / along the strongest direction
 };
 
 /// A reference scan ready for matching: its points, normals and search tree.

@@ -3,6 +3,7 @@
 // be tested on its own: correspondences, M-estimator weights, the rigid solution, and
 // the information matrix the covariance and the degeneracy test come from.
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "registration/icp.hpp"
@@ -53,8 +54,25 @@ bool solve_constrained_step(const Information& info, double lever_m, double dege
 struct CovarianceResult {
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
   bool degenerate = false;
-  Eigen::Vector3d weakest_direction = Eigen::Vector3d::Zero();
+  double information_ratio = 1.0;  ///< weakest / strongest eigenvalue used
+  Eigen::Vector3d weakest_direction = Eigen::Vector3d::Zero();  ///< scaled space
 };
-CovarianceResult estimate_covariance(const Information& info, double lever_m, const IcpConfig& config);
+/// `weakest_cap` (scaled units): the weakest eigenvalue used is at most this (the probe).
+CovarianceResult estimate_covariance(const Information& info, double lever_m, const IcpConfig& config,
+                                     double weakest_cap = std::numeric_limits<double>::infinity());
+
+/// The probe of IcpConfig::probe_step_m: rise of the truncated cost along the weakest
+/// and the strongest eigen-directions of the information (scaled space).
+struct DirectionProbe {
+  bool probed = false;
+  double ratio = 1.0;  ///< weakest rise / strongest rise, in [0, 1]
+  /// The cost is lower a step away along the weakest direction: ICP stopped on a slope
+  /// it could not follow (the few points that constrain it were rejected as outliers).
+  bool off_minimum = false;
+  double strongest_eigenvalue = 0.0;
+};
+DirectionProbe probe_directions(const ReferenceScan& reference, const ScanPoints& source, const Pose2& pose,
+                                const IcpPrior& prior, const Information& info, double lever_m,
+                                double rms_residual_m, const IcpConfig& config);
 
 }  // namespace umbra::registration

@@ -1,6 +1,7 @@
 // Yang et al. 2011, section 2: the weighted closed-form solution of E_ICP, and the
 // point-to-line alternative's normal equations.
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 #include "registration/icp_steps.hpp"
@@ -94,13 +95,16 @@ bool solve_constrained_step(const Information& info, double lever_m, double dege
   return delta->allFinite();
 }
 
-CovarianceResult estimate_covariance(const Information& info, double lever_m, const IcpConfig& config) {
+CovarianceResult estimate_covariance(const Information& info, double lever_m, const IcpConfig& config,
+                                     double weakest_cap) {
   CovarianceResult out;
   const double dof = info.weight_sum * info.residual_dims - 3.0;
   const double sigma2 = dof > 0.0 ? info.weighted_sq_sum / dof : 1.0;
   const Eigen::Matrix3d S = scaling(lever_m);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(S * info.H * S);
-  const Eigen::Vector3d lambda = eig.eigenvalues();
+  Eigen::Vector3d lambda = eig.eigenvalues().cwiseMax(0.0);
+  lambda(0) = std::min(lambda(0), std::max(0.0, weakest_cap));
+  out.information_ratio = lambda(2) > 0.0 ? lambda(0) / lambda(2) : 0.0;
   const double unconstrained_var = config.unconstrained_sigma_m * config.unconstrained_sigma_m;
   Eigen::Matrix3d cov_s = Eigen::Matrix3d::Zero();
   for (int k = 0; k < 3; ++k) {

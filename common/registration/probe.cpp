@@ -1,0 +1,62 @@
+// The information along the weakest direction measured by moving the estimate, not
+// trusted from the linearisation (IcpConfig::probe_step_m).
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "registration/icp_steps.hpp"
+
+namespace umbra::registration {
+namespace {
+
+// Truncated quadratic cost of all source points at `pose`, correspondences afresh.
+double cost_at(const ReferenceScan& reference, const ScanPoints& source, const Pose2& pose, const IcpPrior& prior,
+               const IcpConfig& config, double truncation) {
+  std::vector<Correspondence> pairs;
+  find_correspondences(reference, source, pose, prior, config, &pairs);
+  const double t2 = truncation * truncation;
+  double cost = t2 * static_cast<double>(source.size() - pairs.size());
+  for (const auto& c : pairs) cost += std::min(c.residual * c.residual, t2);
+  return cost;
+}
+
+}  // namespace
+
+DirectionProbe probe_directions(const ReferenceScan& reference, const ScanPoints& source, const Pose2& pose,
+                                const IcpPrior& prior, const Information& info, double lever_m,
+                                double rms_residual_m, const IcpConfig& config) {
+  DirectionProbe out;
+  if (config.probe_step_m <= 0.0 || info.weight_sum <= 0.0) return out;
+  const double lever = std::max(lever_m, 1e-3);
+  const Eigen::Matrix3d S = Eigen::Vector3d(1.0, 1.0, 1.0 / lever).asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(S * info.H * S);
+  if (eig.info() != Eigen::Success) return out;
+  out.strongest_eigenvalue = eig.eigenvalues()(2);
+  const double truncation = std::max(3.0 * rms_residual_m, 0.05);
+  const double c0 = cost_at(reference, source, pose, prior, config, truncation);
+  // Cost change at +- probe_step_m along a unit direction of the scaled space.
+  struct Rise {
+    double mean = 0.0, lowest = 0.0;
+  };
+  auto rise = [&](const Eigen::Vector3d& u) {
+    const Eigen::Vector3d step = S * u * config.probe_step_m;  // back to (x, y, heading)
+    Rise r;
+    r.lowest = std::numeric_limits<double>::infinity();
+    for (double sign : {1.0, -1.0}) {
+      const Pose2 moved(pose.x + sign * step.x(), pose.y + sign * step.y(), wrap_angle(pose.heading + sign * step.z()));
+      const double d = cost_at(reference, source, moved, prior, config, truncation) - c0;
+      r.mean += 0.5 * d, r.lowest = std::min(r.lowest, d);
+    }
+    return r;
+  };
+  const Rise weak = rise(eig.eigenvectors().col(0));
+  const Rise strong = rise(eig.eigenvectors().col(2));
+  out.probed = strong.mean > 0.0;
+  if (!out.probed) return out;
+  out.ratio = std::clamp(weak.mean / strong.mean, 0.0, 1.0);
+  out.off_minimum = weak.lowest < -config.off_minimum_fraction * strong.mean;
+  return out;
+}
+
+}  // namespace umbra::registration
