@@ -98,6 +98,36 @@ TEST(Icp, CorridorReportsItselfUnconstrainedAlongTheAxis) {
   EXPECT_LT(std::abs(r.pose.x - prior.guess.x), 0.3);  // no free slide along the axis
 }
 
+TEST(Icp, ProbeSaysACorridorGivesNoConstraintAlongItAndARoomDoes) {
+  // Corridor: the cost does not rise along the axis, so the axis is unconstrained and the
+  // estimate keeps the prediction there exactly, however the Hessian looks.
+  {
+    const auto world = umbra::testing::corridor_world();
+    const ReferenceScan ref(points_at(world, Pose2(), 0.02, 3));
+    const ScanPoints src = points_at(world, Pose2(1.0, 0.1, 0.02), 0.02, 4);
+    IcpPrior prior;
+    prior.guess = Pose2(0.6, 0.0, 0.0);
+    const IcpResult r = align(ref, src, prior, IcpConfig{});
+    EXPECT_LT(r.probe_ratio, 0.05);
+    EXPECT_TRUE(r.degenerate);
+    EXPECT_NEAR(r.pose.x, prior.guess.x, 0.02);  // the prediction, not a slide
+    EXPECT_GT(r.covariance(0, 0), 100.0);
+    EXPECT_LT(std::abs(r.pose.y - 0.1), 0.02);
+  }
+  // Room: every direction rises; nothing is capped.
+  {
+    const auto world = umbra::testing::room_world();
+    const ReferenceScan ref(points_at(world, Pose2(), 0.01, 5));
+    const ScanPoints src = points_at(world, Pose2(0.5, 0.2, 0.1), 0.01, 6);
+    IcpPrior prior;
+    prior.guess = Pose2(0.6, 0.1, 0.08);
+    const IcpResult r = align(ref, src, prior, IcpConfig{});
+    EXPECT_GT(r.probe_ratio, 0.2);
+    EXPECT_FALSE(r.degenerate);
+    EXPECT_LT(translation_distance(r.pose, Pose2(0.5, 0.2, 0.1)), 0.01);
+  }
+}
+
 TEST(Icp, TrustTests) {
   const auto world = umbra::testing::room_world();
   const Pose2 motion(0.5, 0.0, 0.05);
