@@ -131,6 +131,8 @@ matching:
   max_centre_distance_m: 15.0
   # a match explaining less of the scan is not verified (the next frame is tried) ([0.0, 1.0])
   min_inlier_ratio: 0.3
+  # a direction of a match's covariance with a larger 1-sigma (heading: 1 rad counts as 1 m) is unconstrained: left out when matches are compared and of the UKF update (ICP reports icp.unconstrained_sigma_m there, an untrusted match fusion.untrusted_sigma_m) [m] ([0.001, 1e+06])
+  unobserved_sigma_m: 10.0
   # floor of the ICP prior's translation sigma (from the predicted covariance) [m] ([0.0, 100.0])
   min_prior_sigma_translation_m: 0.1
   # floor of the ICP prior's rotation sigma [rad] ([0.0, 3.2])
@@ -145,10 +147,26 @@ ukf:
   alpha: 1.0
   # prior knowledge of the distribution (2: Gaussian) ([0.0, 10.0])
   beta: 2.0
-  # secondary scaling (3 + kappa must stay positive) ([-2.9, 100.0])
+  # secondary scaling (the state dimension, 3 to 5, plus kappa must stay positive) ([-2.9, 100.0])
   kappa: 0.0
   # innovations with a larger squared Mahalanobis distance are rejected (3 dof: 11.34 = 99 %, 16.27 = 99.9 %) ([0.1, 1e+09])
   gate_chi2: 16.27
+
+odometry_calibration:
+  # odometry errors the UKF estimates beside the pose: none, the scale s (true distance = odometry distance (1 + s)), or s and a heading bias b (true turn = odometry turn + b ds) (none | scale | scale_and_heading_bias)
+  states: scale_and_heading_bias
+  # the odometry's scale error as calibrated (0.01: it reads 1 % short) ([-0.5, 0.5])
+  initial_scale: 0.0
+  # 1-sigma of that calibration at the start (0.03 = 3 %); the sigma along a direction the map does not constrain grows by about this much per metre until matches estimate the scale ([1e-06, 0.5])
+  scale_sigma: 0.03
+  # the odometry's heading drift per metre as calibrated [rad/m] ([-0.1, 0.1])
+  initial_heading_bias_rad_per_m: 0.0
+  # 1-sigma of that heading drift at the start [rad/m] ([1e-09, 0.1])
+  heading_bias_sigma_rad_per_m: 0.002
+  # the scale may change (load, tyre pressure): its sigma grows by this over 1 km, with the square root of the distance [1/sqrt(km)] ([0.0, 1.0])
+  scale_random_walk_per_sqrt_km: 0.002
+  # ... and the heading bias's sigma by this [rad/m/sqrt(km)] ([0.0, 0.1])
+  heading_bias_random_walk_rad_per_m_per_sqrt_km: 2e-04
 
 fusion:
   # prediction between scans: the odometry's relative pose (eq. 5 for arc-shaped steps), or eq. 5 from ds, dr (relative_pose | arc)
@@ -159,7 +177,7 @@ fusion:
   map_sigma_translation_m: 0.03
   # ... and of its heading [rad] ([0.0, 3.2])
   map_sigma_rotation_rad: 0.006
-  # measurement noise of an untrusted match (section 2's tests failed): very large [m] ([1.0, 1e+09])
+  # measurement noise of an untrusted match (section 2's tests failed): very large (above matching.unobserved_sigma_m, nothing of it is fused) [m] ([1.0, 1e+09])
   untrusted_sigma_m: 1000.0
   # ... and of its heading [rad] ([1.0, 1e+09])
   untrusted_sigma_rad: 1000.0
@@ -248,6 +266,8 @@ gps_init:
   min_extent_m: 3.0
   # fit residual (RMS) above this: wait for more fixes [m] ([0.0, 1000.0])
   max_rms_m: 0.25
+  # a fix this far from the consensus of the others is left out of the start (multipath) [m] ([0.01, 1000.0])
+  outlier_m: 1.0
   # GPS antenna position in the robot frame [x forward, y left] [m] (2 numbers [x, y])
   antenna_in_robot_m: [0.0, 0.0]
   # inflates the fit's covariance (odometry errors over the window) ([0.01, 1e+06])

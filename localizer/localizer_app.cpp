@@ -126,9 +126,9 @@ class Replay {
     if (!gps_.offer(f.fix, f.odometry)) return;
     const auto& g = gps_.result();
     start(g.pose, g.covariance, g.odometry);
-    char buf[160];
-    std::snprintf(buf, sizeof(buf), "GPS: %zu fixes over %.1f m of odometry track, fit RMS %.3f m", g.fixes, g.extent_m,
-                  g.rms_m);
+    char buf[200];
+    std::snprintf(buf, sizeof(buf), "GPS: %zu fixes over %.1f m of odometry track, fit RMS %.3f m, %zu left out as outliers",
+                  g.fixes, g.extent_m, g.rms_m, g.rejected);
     report_.start = buf;
   }
 
@@ -143,6 +143,7 @@ class Replay {
     const double cpu = thread_cpu_ms() - c0;
     const double ms = 1e3 * seconds_since(t0);
     if (r.dropped || !r.initialized) return;
+    report_.calibration = r.calibration;
     report_.latency_ms.push_back(ms);
     report_.cpu_ms.push_back(cpu);
     report_.work_s += 1e-3 * ms;
@@ -202,6 +203,7 @@ int run(int argc, char** argv) {
   if (a.map.empty()) throw app::UsageError("missing required option --map (see --help)");
   if (a.log.empty()) throw app::UsageError("missing required option --log (see --help)");
   RunReport report;
+  report.calibration_states = filter::to_string(config.localizer.calibration.states);
   report.map_path = a.map;
   report.log_path = a.log;
   // Everything that can be wrong with the input is found before any output is opened.

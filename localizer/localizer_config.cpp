@@ -12,6 +12,7 @@ config::ParamSet bind(LocalizerProgramConfig& c) {
   config::bind(p, "icp", c.localizer.matcher.icp);
   config::bind(p, "matching", c.localizer.matcher);
   config::bind(p, "ukf", c.localizer.ukf);
+  config::bind(p, "odometry_calibration", c.localizer.calibration);
   config::bind_fusion(p, "fusion", c.localizer);
   config::bind(p, "recovery", c.localizer.recovery);
   config::bind(p, "gps", c.gps_filter);

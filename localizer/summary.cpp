@@ -52,6 +52,14 @@ std::string format_summary(const RunReport& r) {
              "failures\n",
              u(s.skipped), u(s.outside_map), u(s.gated), u(s.dropped), u(s.searches), u(s.recoveries),
              u(s.numerical_failures));
+  if (r.calibration_states != "none") {
+    const auto& c = r.calibration;
+    out += fmt("  odometry   estimated scale %+.3f %% +- %.3f %% (true distance = odometry distance x (1 + s))",
+               100.0 * c.scale, 100.0 * c.scale_sigma);
+    if (r.calibration_states == "scale_and_heading_bias")
+      out += fmt(", heading bias %+.5f +- %.5f rad/m", c.heading_bias_rad_per_m, c.heading_bias_sigma_rad_per_m);
+    out += "\n";
+  }
   out += fmt("  latency    median %.3f ms, p99 %.3f ms, max %.3f ms per scan (wall clock; CPU time: median %.3f, "
              "p99 %.3f, max %.3f ms)\n",
              quantile(r.latency_ms, 0.5), quantile(r.latency_ms, 0.99), quantile(r.latency_ms, 1.0),

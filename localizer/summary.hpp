@@ -18,6 +18,8 @@ struct RunReport {
   std::string start;                    ///< how the localizer started
   std::uint64_t scans_before_start = 0;  ///< scans released before the start (no pose written)
   localization::LocalizerStats stats;
+  std::string calibration_states = "none";  ///< filter::to_string of the estimated states
+  filter::OdometryCalibration calibration;   ///< at the last scan
   io::CarmenReadStats log;
   pipeline::DriveStreamStats stream;
   std::vector<double> latency_ms;  ///< per processed scan, wall clock

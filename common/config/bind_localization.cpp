@@ -7,9 +7,37 @@ void bind(ParamSet& p, const std::string& prefix, filter::UkfConfig& c) {
   const std::string k = prefix + ".";
   p.add(k + "alpha", &c.alpha, {1e-4, 1.0}, "", "sigma point spread of the scaled unscented transform");
   p.add(k + "beta", &c.beta, {0.0, 10.0}, "", "prior knowledge of the distribution (2: Gaussian)");
-  p.add(k + "kappa", &c.kappa, {-2.9, 100.0}, "", "secondary scaling (3 + kappa must stay positive)");
+  p.add(k + "kappa", &c.kappa, {-2.9, 100.0}, "", "secondary scaling (the state dimension, 3 to 5, plus kappa must stay positive)");
   p.add(k + "gate_chi2", &c.gate_chi2, {0.1, 1e9}, "",
         "innovations with a larger squared Mahalanobis distance are rejected (3 dof: 11.34 = 99 %, 16.27 = 99.9 %)");
+}
+
+void bind(ParamSet& p, const std::string& prefix, filter::OdometryCalibrationConfig& c) {
+  const std::string k = prefix + ".";
+  p.add_custom(
+      k + "states", [&c] { return std::string(filter::to_string(c.states)); },
+      [&c](const std::string& text) -> std::string {
+        return filter::parse_calibration_states(text, &c.states)
+                   ? ""
+                   : "'" + text + "' is not one of none | scale | scale_and_heading_bias";
+      },
+      "none | scale | scale_and_heading_bias", "",
+      "odometry errors the UKF estimates beside the pose: none, the scale s (true distance = odometry "
+      "distance (1 + s)), or s and a heading bias b (true turn = odometry turn + b ds)");
+  p.add(k + "initial_scale", &c.initial_scale, {-0.5, 0.5}, "",
+        "the odometry's scale error as calibrated (0.01: it reads 1 % short)");
+  p.add(k + "scale_sigma", &c.scale_sigma, {1e-6, 0.5}, "",
+        "1-sigma of that calibration at the start (0.03 = 3 %); the sigma along a direction the map does not "
+        "constrain grows by about this much per metre until matches estimate the scale");
+  p.add(k + "initial_heading_bias_rad_per_m", &c.initial_heading_bias_rad_per_m, {-0.1, 0.1}, "rad/m",
+        "the odometry's heading drift per metre as calibrated");
+  p.add(k + "heading_bias_sigma_rad_per_m", &c.heading_bias_sigma_rad_per_m, {1e-9, 0.1}, "rad/m",
+        "1-sigma of that heading drift at the start");
+  p.add(k + "scale_random_walk_per_sqrt_km", &c.scale_random_walk_per_sqrt_km, {0.0, 1.0}, "1/sqrt(km)",
+        "the scale may change (load, tyre pressure): its sigma grows by this over 1 km, with the square root of the "
+        "distance");
+  p.add(k + "heading_bias_random_walk_rad_per_m_per_sqrt_km", &c.heading_bias_random_walk_rad_per_m_per_sqrt_km,
+        {0.0, 0.1}, "rad/m/sqrt(km)", "... and the heading bias's sigma by this");
 }
 
 void bind(ParamSet& p, const std::string& prefix, localization::MapMatcherConfig& c) {
@@ -26,6 +54,10 @@ void bind(ParamSet& p, const std::string& prefix, localization::MapMatcherConfig
         "no map frame centre this close to the scan centre: outside the map");
   p.add(k + "min_inlier_ratio", &c.min_inlier_ratio, {0.0, 1.0}, "",
         "a match explaining less of the scan is not verified (the next frame is tried)");
+  p.add(k + "unobserved_sigma_m", &c.unobserved_sigma_m, {1e-3, 1e6}, "m",
+        "a direction of a match's covariance with a larger 1-sigma (heading: 1 rad counts as 1 m) is "
+        "unconstrained: left out when matches are compared and of the UKF update (ICP reports "
+        "icp.unconstrained_sigma_m there, an untrusted match fusion.untrusted_sigma_m)");
   p.add(k + "min_prior_sigma_translation_m", &c.min_prior_sigma_translation_m, {0.0, 100.0}, "m",
         "floor of the ICP prior's translation sigma (from the predicted covariance)");
   p.add(k + "min_prior_sigma_rotation_rad", &c.min_prior_sigma_rotation_rad, {0.0, 3.2}, "rad",
@@ -73,6 +105,8 @@ void bind(ParamSet& p, const std::string& prefix, localization::GpsInitConfig& c
   p.add(k + "max_fixes", &c.max_fixes, {2, 10000}, "fixes", "the heading fit uses the first this many fixes at most");
   p.add(k + "min_extent_m", &c.min_extent_m, {0.0, 10000.0}, "m", "the odometry track must span this much");
   p.add(k + "max_rms_m", &c.max_rms_m, {0.0, 1000.0}, "m", "fit residual (RMS) above this: wait for more fixes");
+  p.add(k + "outlier_m", &c.outlier_m, {0.01, 1000.0}, "m",
+        "a fix this far from the consensus of the others is left out of the start (multipath)");
   add_vector2(p, k + "antenna_in_robot_m", &c.antenna_in_robot_m, {-20.0, 20.0}, "m",
               "GPS antenna position in the robot frame [x forward, y left]");
   p.add(k + "covariance_scale", &c.covariance_scale, {0.01, 1e6}, "",
@@ -112,7 +146,8 @@ void bind_fusion(ParamSet& p, const std::string& prefix, localization::Localizer
         "uncertainty of a map frame's position, added to every match's noise (with the frame's covariance)");
   p.add(k + "map_sigma_rotation_rad", &c.map_sigma_rotation_rad, {0.0, 3.2}, "rad", "... and of its heading");
   p.add(k + "untrusted_sigma_m", &c.untrusted_sigma_m, {1.0, 1e9}, "m",
-        "measurement noise of an untrusted match (section 2's tests failed): very large");
+        "measurement noise of an untrusted match (section 2's tests failed): very large (above "
+        "matching.unobserved_sigma_m, nothing of it is fused)");
   p.add(k + "untrusted_sigma_rad", &c.untrusted_sigma_rad, {1.0, 1e9}, "rad", "... and of its heading");
   p.add(k + "lost_after_scans", &c.lost_after_scans, {1, 1000000}, "scans",
         "scans in a row without an accepted match before the status is lost");

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "config/param_set.hpp"
+#include "filter/odometry_calibration.hpp"
 #include "filter/ukf.hpp"
 #include "localization/comparison.hpp"
 #include "localization/initialization.hpp"
@@ -15,6 +16,8 @@
 namespace umbra::config {
 
 void bind(ParamSet& p, const std::string& prefix, filter::UkfConfig& c);
+/// The odometry errors the localizer's UKF estimates (filter/odometry_calibration.hpp).
+void bind(ParamSet& p, const std::string& prefix, filter::OdometryCalibrationConfig& c);
 /// Frame selection and verification; the ICP itself is bound on its own (bindings.hpp).
 void bind(ParamSet& p, const std::string& prefix, localization::MapMatcherConfig& c);
 /// The widening search, including its correlative matcher under PREFIX.correlative.

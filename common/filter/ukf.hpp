@@ -1,6 +1,8 @@
 #pragma once
 // Yang et al. 2011, section 4.3: the UKF that fuses map matching with odometry dead
-// reckoning, over the vehicle pose (x, y, heading).
+// reckoning, over the vehicle pose (x, y, heading) alone: the generic filter of
+// filter/unscented.hpp with N = 3 and the heading an angle. (The localizer's filter,
+// which also estimates the odometry's systematic errors, is filter/calibrated_ukf.hpp.)
 //  - Scaled unscented transform (Julier & Uhlmann 2004, the paper's ref. 17): 2n+1
 //    sigma points from the Cholesky factor of the covariance, with alpha/beta/kappa.
 //  - Process model eq. (7): eq. (5) with the odometry increment; its noise is the
@@ -14,25 +16,15 @@
 
 #include "core/pose2.hpp"
 #include "filter/motion_model.hpp"
+#include "filter/unscented.hpp"
 
 namespace umbra::filter {
 
-struct UkfConfig {
-  double alpha = 1.0;   ///< sigma point spread (scaled UT), (0, 1]
-  double beta = 2.0;    ///< prior knowledge of the distribution (2 = Gaussian)
-  double kappa = 0.0;   ///< secondary scaling; n + kappa > 0
-  /// Innovations with a squared Mahalanobis distance above this are rejected
-  /// (chi-square, 3 degrees of freedom: 11.34 = 99 %, 16.27 = 99.9 %).
-  double gate_chi2 = 16.27;
-};
+/// The heading, component 2 of (x, y, heading), is an angle.
+inline constexpr AngleMask kPoseAngles = 1u << 2;
 
 /// The 2n+1 = 7 sigma points of a pose distribution and their weights.
-struct SigmaPoints {
-  bool ok = false;  ///< false when the covariance has no Cholesky factor
-  Eigen::Matrix<double, 3, 7> points = Eigen::Matrix<double, 3, 7>::Zero();
-  Eigen::Matrix<double, 7, 1> mean_weights = Eigen::Matrix<double, 7, 1>::Zero();
-  Eigen::Matrix<double, 7, 1> covariance_weights = Eigen::Matrix<double, 7, 1>::Zero();
-};
+using SigmaPoints = SigmaSet<3>;
 
 /// Sigma points of N(mean, covariance) (headings wrapped).
 SigmaPoints make_sigma_points(const Pose2& mean, const Eigen::Matrix3d& covariance, const UkfConfig& config);
@@ -40,27 +32,16 @@ SigmaPoints make_sigma_points(const Pose2& mean, const Eigen::Matrix3d& covarian
 /// Weighted mean of pose columns: arithmetic in x, y; circular in heading.
 Pose2 weighted_pose_mean(const Eigen::Matrix<double, 3, 7>& points, const Eigen::Matrix<double, 7, 1>& weights);
 
-struct UkfPredictResult {
-  bool ok = false;  ///< false: the covariance had no Cholesky factor; the state is unchanged
-};
-
-struct UkfUpdateResult {
-  bool accepted = false;          ///< the measurement was fused
-  bool gated = false;             ///< rejected by the Mahalanobis gate
-  bool numerical_failure = false;  ///< a factorisation failed; the state is unchanged
-  double mahalanobis2 = 0.0;      ///< squared Mahalanobis distance of the innovation
-  Eigen::Vector3d innovation = Eigen::Vector3d::Zero();  ///< z - predicted z, heading wrapped
-  Eigen::Matrix3d innovation_covariance = Eigen::Matrix3d::Zero();
-};
+using UkfUpdateResult = UnscentedUpdate<3>;
 
 class Ukf {
  public:
   explicit Ukf(const UkfConfig& config = {});
 
   void reset(const Pose2& mean, const Eigen::Matrix3d& covariance);
-  const Pose2& mean() const { return mean_; }
-  const Eigen::Matrix3d& covariance() const { return covariance_; }
-  const UkfConfig& config() const { return config_; }
+  Pose2 mean() const { return Pose2(filter_.mean().x(), filter_.mean().y(), filter_.mean().z()); }
+  const Eigen::Matrix3d& covariance() const { return filter_.covariance(); }
+  const UkfConfig& config() const { return filter_.config(); }
 
   /// Deterministic part of a process model (the noise is additive, in the map frame).
   using ProcessModel = std::function<Pose2(const Pose2&)>;
@@ -82,12 +63,7 @@ class Ukf {
   UkfUpdateResult innovation(const Pose2& measured, const Eigen::Matrix3d& measurement_noise) const;
 
  private:
-  struct Moments;
-  bool measurement_moments(const Eigen::Matrix3d& measurement_noise, Moments* out) const;
-
-  UkfConfig config_;
-  Pose2 mean_;
-  Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Identity();
+  UnscentedFilter<3> filter_;
 };
 
 /// The process noise of one odometry increment in the map frame, for a vehicle at

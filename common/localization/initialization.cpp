@@ -6,6 +6,31 @@
 #include "eval/rigid_fit.hpp"
 
 namespace umbra::localization {
+namespace {
+
+// Consensus over two-fix fits (exhaustive: at most max_fixes^2 / 2 pairs): the fixes
+// within outlier_m of the fit with the most such fixes. Pairs closer than half the
+// required extent do not fix the rotation and are not tried. All fixes when no pair
+// qualifies.
+std::vector<bool> consensus(const std::vector<Eigen::Vector2d>& source, const std::vector<Eigen::Vector2d>& target,
+                            double min_pair_m, double outlier_m) {
+  const std::size_t n = source.size();
+  std::vector<bool> best(n, true);
+  std::size_t best_count = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if ((source[j] - source[i]).norm() < min_pair_m) continue;
+      const eval::RigidFitResult fit = eval::fit_rigid_2d({source[i], source[j]}, {target[i], target[j]});
+      if (!fit.ok) continue;
+      std::vector<bool> in(n);
+      std::size_t count = 0;
+      for (std::size_t k = 0; k < n; ++k) count += in[k] = (fit.transform.transform(source[k]) - target[k]).norm() <= outlier_m;
+      if (count > best_count) best_count = count, best = std::move(in);
+    }
+  return best;
+}
+
+}  // namespace
 
 void GpsInitializer::add(const Eigen::Vector2d& fix_m, const Eigen::Matrix2d& fix_covariance, const Pose2& odometry) {
   if (static_cast<int>(target_.size()) >= config_.max_fixes) return;
@@ -21,7 +46,13 @@ GpsInitResult GpsInitializer::result() const {
   if (target_.empty()) return r;
   for (const auto& s : source_) r.extent_m = std::max(r.extent_m, (s - source_.front()).norm());
   if (static_cast<int>(r.fixes) < config_.min_fixes || r.extent_m < config_.min_extent_m) return r;
-  const eval::RigidFitResult fit = eval::fit_rigid_2d(source_, target_);
+  const std::vector<bool> keep = consensus(source_, target_, 0.5 * config_.min_extent_m, config_.outlier_m);
+  std::vector<Eigen::Vector2d> source, target;
+  for (std::size_t k = 0; k < keep.size(); ++k)
+    if (keep[k]) source.push_back(source_[k]), target.push_back(target_[k]);
+  r.rejected = source_.size() - source.size();
+  if (static_cast<int>(source.size()) < config_.min_fixes) return r;
+  const eval::RigidFitResult fit = eval::fit_rigid_2d(source, target);
   if (!fit.ok) return r;
   r.rms_m = fit.rms_after_m;
   r.odometry_to_map = fit.transform;
@@ -31,13 +62,13 @@ GpsInitResult GpsInitializer::result() const {
   // the residual when larger), heading variance sigma_p^2 / sum |s_i - centroid|^2
   // (least-squares rotation), and the heading error acting over the lever arm from
   // the centroid to the last fix.
-  const double n = static_cast<double>(r.fixes);
-  const double var_p = std::max(variance_sum_ / n, r.rms_m * r.rms_m);
+  const double n = static_cast<double>(source.size());
+  const double var_p = std::max(variance_sum_ / static_cast<double>(r.fixes), r.rms_m * r.rms_m);
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-  for (const auto& s : source_) centroid += s;
+  for (const auto& s : source) centroid += s;
   centroid /= n;
   double spread = 0.0;
-  for (const auto& s : source_) spread += (s - centroid).squaredNorm();
+  for (const auto& s : source) spread += (s - centroid).squaredNorm();
   const double var_h = var_p / std::max(spread, 1e-12);
   const double lever2 = (source_.back() - centroid).squaredNorm();
   const double k = config_.covariance_scale;

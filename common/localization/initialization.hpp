@@ -19,6 +19,9 @@ struct GpsInitConfig {
   int max_fixes = 30;            ///< the fit uses the first this many fixes at most
   double min_extent_m = 3.0;     ///< the odometry track must span this much
   double max_rms_m = 0.25;       ///< fit residual (RMS) above this: not ready
+  /// A fix farther than this from the consensus fit is an outlier (multipath) and left
+  /// out; the consensus is the two-fix fit that agrees with the most fixes.
+  double outlier_m = 1.0;
   Eigen::Vector2d antenna_in_robot_m = Eigen::Vector2d::Zero();  ///< x forward, y left
   double covariance_scale = 4.0;  ///< inflates the fit's covariance (odometry errors over the window)
   double min_sigma_translation_m = 0.05;
@@ -33,7 +36,8 @@ struct GpsInitResult {
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();  ///< of pose
   std::size_t fixes = 0;
   double extent_m = 0.0;  ///< largest distance of the odometry track from its first point
-  double rms_m = 0.0;     ///< fit residual
+  double rms_m = 0.0;     ///< fit residual (of the fixes kept)
+  std::size_t rejected = 0;  ///< fixes left out as outliers
 };
 
 class GpsInitializer {

@@ -6,16 +6,25 @@
 //   robust ICP against it, measured pose eq. (6) -> fuse in the UKF (eq. (8)) with the
 //   ICP covariance as measurement noise (very large when section 2's trust tests fail),
 //   gated by the Mahalanobis distance of the innovation.
+// The UKF also estimates the odometry's scale and heading bias per metre
+// (filter/calibrated_ukf.hpp): observable while matches constrain the pose, they keep
+// the prediction right, and their uncertainty keeps the reported sigma honest, where
+// the map constrains a direction no more (a tunnel's axis). Each match enters the
+// update only in the directions its covariance constrains (filter/pose_measurement.hpp).
 // Status per scan: `matched` (a verified match was fused), `odometry` (coasting, the
 // covariance growing), `lost` (no accepted match for lost_after_scans scans, the
-// position uncertainty above lost_sigma_m, or no map frame within reach).
+// position uncertainty above lost_sigma_m, or no map frame within reach). The position
+// uncertainty of that test leaves out the directions the scan's fused match could not
+// constrain: in a tunnel the sigma along the axis grows with the distance, honestly,
+// while matching across it goes on; the search could not do better there.
 // Two modes: tracking (the above) and searching. The localizer searches from its start
 // until the first verified match, and whenever lost: each scan runs one step of the
 // widening correlative search about the dead-reckoned prediction (recovery.hpp) instead
-// of tracking ICP (after a first verified match, a lost filter whose position sigma is
-// still within lost_sigma_m first tries tracking ICP: coasting through an unmapped or
-// featureless stretch ends as soon as a match passes the gate). A verified hit that the prediction's uncertainty explains (inside
-// the gate) is fused as any match. A hit beyond it (a jump: kidnapped, or lost for
+// of tracking ICP (after a first verified match, a lost filter first tries tracking ICP,
+// and fuses its match if the position sigma across the directions the match constrains
+// is within lost_sigma_m: coasting through an unmapped or featureless stretch ends as
+// soon as a match passes the gate). A verified hit that the prediction's uncertainty explains (inside the gate) is
+// fused as any match. A hit beyond it (a jump: kidnapped, or lost for
 // long) resets the filter there and tracking resumes on probation: confirm_scans
 // matchable scans must verify, fuse and explain as much of the scan as a re-acquisition
 // must (recovery.min_inlier_ratio) before the status says `matched`; after more than
@@ -31,8 +40,11 @@
 
 #include "core/map.hpp"
 #include "core/sensor_data.hpp"
+#include "filter/calibrated_ukf.hpp"
 #include "filter/motion_model.hpp"
-#include "filter/ukf.hpp"
+#include "filter/odometry_calibration.hpp"
+#include "filter/pose_measurement.hpp"
+#include "filter/unscented.hpp"
 #include "localization/map_cloud.hpp"
 #include "localization/map_matcher.hpp"
 #include "localization/process_model.hpp"
@@ -50,6 +62,7 @@ struct LocalizerConfig {
   ProcessModel process_model = ProcessModel::kRelativePose;  ///< see process_model.hpp
   filter::MotionNoiseConfig motion;
   filter::UkfConfig ukf;
+  filter::OdometryCalibrationConfig calibration;  ///< the odometry errors the UKF estimates
   MapMatcherConfig matcher;
   RecoveryConfig recovery;
   /// The ICP covariance is optimistic (correlated residuals, map errors): it is
@@ -76,7 +89,14 @@ struct ScanResult {
   bool initialized = false;  ///< false: the localizer had no start yet, nothing else is valid
   double timestamp_s = 0.0;
   Pose2 pose;  ///< fused estimate, map frame
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  ///< of pose
+  filter::OdometryCalibration calibration;  ///< the estimated odometry scale and heading bias
+  /// Directions of the fused match that entered the update (3: all; 2: e.g. a tunnel,
+  /// across the axis and in heading; 0: nothing fused).
+  int observed_dimensions = 0;
+  /// Position 1-sigma without the directions this scan's fused match left unconstrained
+  /// (all of it when nothing was fused): the one the lost test uses, m.
+  double constrained_sigma_m = 0.0;
   LocalizationStatus status = LocalizationStatus::kLost;
   bool dropped = false;       ///< time did not advance: the scan was ignored, the estimate unchanged
   bool scan_skipped = false;  ///< unusable for matching (invalid ranges, no returns, too few points)
@@ -140,29 +160,29 @@ class Localizer {
   const MapMatcher& matcher() const { return *matcher_; }
   const LocalizerStats& stats() const { return stats_; }
   const LocalizerConfig& config() const { return config_; }
-  const filter::Ukf& filter() const { return ukf_; }
+  const filter::CalibratedUkf& filter() const { return ukf_; }
 
  private:
   void predict(const Pose2& odometry);
   bool usable(const scan::PreprocessResult& pre) const;
-  void fuse(const MapMatch& m, ScanResult* r);
-  void track(ScanResult* r);
+  void fuse(const MapMatch& m, double max_sigma_m, ScanResult* r);
+  void track(double max_sigma_m, ScanResult* r);
   void search(ScanResult* r);
   void finish(ScanResult* r);
-  Eigen::Matrix3d measurement_noise(const MapMatch& m) const;
 
   LocalizerConfig config_;
   std::unique_ptr<MapMatcher> matcher_;
   MapCloud cloud_;
   Recovery recovery_;
   SensorMounting mounting_;
-  filter::Ukf ukf_;
+  filter::CalibratedUkf ukf_;
   bool initialized_ = false;
   bool searching_ = true;  ///< not verified since the start, or lost
   bool verified_once_ = false;  ///< a match was confirmed since the start
   int probation_left_ = 0;  ///< scans still to confirm a re-acquisition jump (0: none pending)
   int probation_misses_ = 0;
-  filter::Ukf fallback_;    ///< the dead-reckoned filter from before the jump
+  filter::CalibratedUkf fallback_;  ///< the dead-reckoned filter from before the jump
+  filter::ObservedPose scan_observed_;  ///< what the current scan's fused match constrained
   bool has_time_ = false;
   double last_time_s_ = 0.0;
   Pose2 last_odometry_;
@@ -173,7 +193,12 @@ class Localizer {
   LocalizerStats stats_;
 };
 
-/// Largest 1-sigma of the position (m): sqrt of the xy covariance's largest eigenvalue.
-double position_sigma(const Eigen::Matrix3d& covariance);
+/// The UKF's measurement noise for a match (map frame): a verified match's ICP
+/// covariance times measurement_covariance_scale plus its frames' (mean) covariance and
+/// the map floor, not divided by the frames combined (neighbouring frames share their
+/// error); an untrusted match's untrusted_sigma_m / _rad. Every term is added: no
+/// direction's variance is ever below the ICP's, so an unconstrained direction stays
+/// unconstrained.
+Eigen::Matrix3d measurement_noise(const MapMatch& match, const LocalizerConfig& config);
 
 }  // namespace umbra::localization

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "filter/pose_measurement.hpp"
+
 namespace umbra::localization {
 
 Eigen::Matrix3d covariance_in_parent(const Pose2& frame, const Eigen::Matrix3d& covariance) {
@@ -100,21 +102,46 @@ MapMatch MapMatcher::match(const ScanPoints& scan, const std::vector<FrameCandid
 
 namespace {
 
-bool agree(const MapMatch& a, const MapMatch& b, const MapMatcherConfig& c) {
-  return translation_distance(a.pose, b.pose) <= c.consistency_translation_m &&
-         heading_distance(a.pose, b.pose) <= c.consistency_rotation_rad;
+// The difference b - a (heading scaled as in filter/pose_measurement.hpp) without its
+// components along the directions either member leaves unconstrained.
+Eigen::Vector3d constrained_difference(const filter::ObservedPose& a, const filter::ObservedPose& b) {
+  Eigen::Vector3d d(b.pose.x - a.pose.x, b.pose.y - a.pose.y,
+                    filter::kHeadingLeverM * angle_diff(b.pose.heading, a.pose.heading));
+  // Gram-Schmidt over the left-out directions of both, removing each from d.
+  Eigen::Matrix3d basis = Eigen::Matrix3d::Zero();
+  int n = 0;
+  for (const filter::ObservedPose* o : {&a, &b}) {
+    for (int k = o->dimensions; k < 3 && n < 3; ++k) {
+      Eigen::Vector3d u = o->directions.row(k).transpose();
+      for (int j = 0; j < n; ++j) u -= u.dot(basis.col(j)) * basis.col(j);
+      if (u.norm() < 1e-6) continue;
+      basis.col(n) = u.normalized();
+      d -= d.dot(basis.col(n)) * basis.col(n);
+      ++n;
+    }
+  }
+  return d;
+}
+
+bool agree(const filter::ObservedPose& a, const filter::ObservedPose& b, const MapMatcherConfig& c) {
+  const Eigen::Vector3d d = constrained_difference(a, b);
+  return d.head<2>().norm() <= c.consistency_translation_m &&
+         std::abs(d.z()) / filter::kHeadingLeverM <= c.consistency_rotation_rad;
 }
 
 }  // namespace
 
 MapMatch combine_matches(const std::vector<MapMatch>& verified, const Pose2& predicted, const MapMatcherConfig& config) {
   if (verified.empty()) return MapMatch{};
+  std::vector<filter::ObservedPose> observed;
+  for (const MapMatch& m : verified)
+    observed.push_back(filter::observed_part(m.pose, m.covariance, config.unobserved_sigma_m));
   // The member most others agree with (ties: the one explaining more of the scan).
   std::size_t ref = 0;
   int ref_votes = -1;
   for (std::size_t i = 0; i < verified.size(); ++i) {
     int votes = 0;
-    for (std::size_t j = 0; j < verified.size(); ++j) votes += j != i && agree(verified[i], verified[j], config);
+    for (std::size_t j = 0; j < verified.size(); ++j) votes += j != i && agree(observed[i], observed[j], config);
     if (votes > ref_votes || (votes == ref_votes && verified[i].icp.inlier_ratio > verified[ref].icp.inlier_ratio))
       ref = i, ref_votes = votes;
   }
@@ -123,24 +150,27 @@ MapMatch combine_matches(const std::vector<MapMatch>& verified, const Pose2& pre
   // Mean of the agreeing members about the reference, weighted by the share of the scan
   // each explains. Scalar weights keep the mean between the members: with matrix
   // (inverse covariance) weights, near-degenerate members (a corridor) can place it
-  // metres away along the weak direction.
+  // metres away along the weak direction. The covariances are averaged with the same
+  // weights: where one member leaves a direction unconstrained the combination does too
+  // (a single member barely constraining a tunnel's axis where the others see nothing
+  // is not believed over them).
   Eigen::Matrix3d cov_sum = Eigen::Matrix3d::Zero(), frame_sum = Eigen::Matrix3d::Zero();
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double weight = 0.0;
   int used = 0;
   for (std::size_t j = 0; j < verified.size(); ++j) {
     const MapMatch& m = verified[j];
-    if (j != ref && !agree(verified[ref], m, config)) continue;
+    if (j != ref && !agree(observed[ref], observed[j], config)) continue;
     const double w = std::max(1e-6, m.icp.inlier_ratio);
     sum += w * Eigen::Vector3d(m.pose.x - origin.x, m.pose.y - origin.y, angle_diff(m.pose.heading, origin.heading));
-    weight += w, cov_sum += m.covariance, frame_sum += m.frame_covariance;
+    weight += w, cov_sum += w * m.covariance, frame_sum += w * m.frame_covariance;
     ++used;
   }
   const Eigen::Vector3d d = sum / weight;
   out.pose = Pose2(origin.x + d.x(), origin.y + d.y(), wrap_angle(origin.heading + d.z()));
   out.correction = predicted.between(out.pose);
-  out.covariance = cov_sum / used;  // the members share the current scan's noise
-  out.frame_covariance = frame_sum / used;
+  out.covariance = cov_sum / weight;  // the members share the current scan's noise
+  out.frame_covariance = frame_sum / weight;
   out.frames_fused = used;
   out.frames_rejected = static_cast<int>(verified.size()) - used;
   return out;

@@ -12,7 +12,12 @@
 // nearest frames are tried. Up to fuse_frames verified matches of the same scan (against
 // different frames) are combined: the ones that agree with each other are averaged,
 // so one frame's pose error or one wrong ICP minimum weighs
-// less, and a match the others contradict is dropped.
+// less, and a match the others contradict is dropped. A match whose ICP covariance leaves
+// a direction unconstrained (a frame inside a tunnel: about 100 m along the axis, the
+// pose kept at the prediction there) says nothing along it: matches are compared only in
+// the directions both constrain, and the combination's covariance, the members'
+// averaged, leaves that direction unconstrained too (filter/pose_measurement.hpp then
+// keeps it out of the UKF update).
 #include <Eigen/Core>
 #include <cstdint>
 #include <vector>
@@ -32,6 +37,10 @@ struct MapMatcherConfig {
   double consistency_rotation_rad = 0.035;
   double max_centre_distance_m = 15.0;  ///< no frame centre this close: outside the map
   double min_inlier_ratio = 0.3;   ///< a match explaining less of the scan is not verified
+  /// A direction of a match's covariance with a 1-sigma above this is unconstrained
+  /// (ICP reports registration::IcpConfig::unconstrained_sigma_m there): it is left out
+  /// of comparisons between matches and of the UKF update (filter/pose_measurement.hpp).
+  double unobserved_sigma_m = 10.0;
   /// The ICP prior comes from the predicted covariance, kept within these bounds: a
   /// floor so map noise does not fail the prediction test, a cap so a lost filter does
   /// not open the correspondence gates wide (the correlative search handles that).
@@ -53,7 +62,7 @@ struct MapMatch {
   Eigen::Matrix3d frame_covariance = Eigen::Matrix3d::Zero();
   Pose2 pose;  ///< eq. (6), map frame
   /// ICP covariance of pose, map frame (of a combination: the mean of its members',
-  /// as they share the current scan's noise).
+  /// weighted as the pose, as they share the current scan's noise).
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
   Pose2 correction;       ///< (tx, ty, tr): the match seen from the predicted pose
   int inliers = 0;        ///< final pairs within the ICP inlier distance
@@ -109,8 +118,13 @@ class MapMatcher {
 
 /// Combines verified matches of one scan: the largest group agreeing with one member
 /// (ties: the higher inlier ratio) is averaged about that member, each weighted by the
-/// share of the scan it explains. `config` gives the agreement tolerances.
-/// `predicted` is the pose the corrections are relative to.
+/// share of the scan it explains; two members agree when their poses differ by less than
+/// the tolerances in the directions both constrain. The covariances are averaged with
+/// the same weights (an upper bound for estimates from one scan; along a direction one
+/// member leaves unconstrained the result stays of the order of ICP's unconstrained
+/// sigma, so it stays unconstrained). `config` gives the
+/// tolerances and the unobserved threshold; `predicted` is the pose the corrections are
+/// relative to.
 MapMatch combine_matches(const std::vector<MapMatch>& verified, const Pose2& predicted, const MapMatcherConfig& config);
 
 /// Covariance of (x, y, heading) of a pose given in the frame `frame`, expressed in the

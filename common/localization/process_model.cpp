@@ -15,11 +15,18 @@ Pose2 predict_pose(ProcessModel model, const Pose2& pose, const Pose2& from, con
   return pose.compose(from.between(to));
 }
 
-filter::UkfPredictResult predict_filter(ProcessModel model, filter::Ukf* ukf, const Pose2& from, const Pose2& to,
-                                        const filter::MotionNoiseConfig& noise) {
+OdometryStep odometry_step(ProcessModel model, const Pose2& from, const Pose2& to,
+                           const filter::MotionNoiseConfig& noise) {
   const filter::OdometryIncrement u = filter::increment_between(from, to);
-  if (model == ProcessModel::kArc) return ukf->predict(u, noise);  // eq. (7) with eq. (5)
-  return ukf->predict(from.between(to), filter::increment_covariance(u, noise));
+  // eq. (5) is the pose composed with the arc's relative motion.
+  const Pose2 motion = model == ProcessModel::kArc ? filter::relative_motion(u) : from.between(to);
+  return {motion, u.ds_m, filter::increment_covariance(u, noise)};
+}
+
+filter::CalibratedPredictResult predict_filter(ProcessModel model, filter::CalibratedUkf* filter, const Pose2& from,
+                                               const Pose2& to, const filter::MotionNoiseConfig& noise) {
+  const OdometryStep step = odometry_step(model, from, to, noise);
+  return filter->predict(step.motion, step.distance_m, step.covariance);  // eq. (7)
 }
 
 }  // namespace umbra::localization

@@ -5,7 +5,7 @@
 // not a malformed line: nothing after the cut can be read).
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <cctype>
 
 #include "faults/log_edits.hpp"
 #include "faults/runs.hpp"
@@ -79,8 +79,13 @@ void write_cut_gzip(const std::string& from, const std::string& to, double fract
   write_text(to, bytes.substr(0, static_cast<std::size_t>(fraction * static_cast<double>(bytes.size()))));
 }
 
+/// "line N" somewhere in the message (std::regex trips GCC 12's -Wmaybe-uninitialized
+/// in the sanitizer build).
 void expect_names_a_line(const RunResult& r) {
-  EXPECT_TRUE(std::regex_search(r.err, std::regex("line [0-9]+"))) << r.err;
+  bool found = false;
+  for (std::size_t at = r.err.find("line "); at != std::string::npos && !found; at = r.err.find("line ", at + 1))
+    found = at + 5 < r.err.size() && std::isdigit(static_cast<unsigned char>(r.err[at + 5]));
+  EXPECT_TRUE(found) << "names no line: " << r.err;
 }
 
 TEST(TruncatedLog, CutMidGzipStreamIsAClearError) {

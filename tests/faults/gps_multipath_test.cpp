@@ -84,12 +84,10 @@ TEST(GpsMultipath, LocalizerIgnoresAJumpAtTheExit) {
                               s.localizer.poses - 2, 0.05, 0.3);
 }
 
-// Behaviour the issue requires and the localizer lacks (finding): one fix among the
-// first few moved by 20 m makes the start's rigid fit exceed its residual limit
-// (GpsInitConfig::max_rms_m) for good; the localizer then waits for a fit that never
-// comes and exits 0 with no pose at all (summary: "no fit was ready"). Required: reject
-// the outlying fix and start (bounded error), or fail with a clear error (exit 2).
-// Skipped while the localizer shows exactly that behaviour; any other outcome is judged.
+// One fix among the first few moved by 20 m: the start's consensus fit
+// (GpsInitConfig::outlier_m) leaves it out and the localizer starts as on the clean log.
+// Before that fit, the outlier pushed the fit RMS over max_rms_m for good and the
+// localizer exited 0 with no pose at all. A clear refusal (exit 2) would also pass.
 TEST(GpsMultipath, LocalizerStartsDespiteAJumpAtTheEntry) {
   const StreetBaseline& s = street();
   ASSERT_FALSE(HasFailure());
@@ -101,10 +99,7 @@ TEST(GpsMultipath, LocalizerStartsDespiteAJumpAtTheEntry) {
     expect_clear_error(l.run, "localizer", dir + "loc.log.gz");
     return;
   }
-  if (l.run.exit_code == 0 && !l.score.ok && l.run.err.find("no fit was ready") != std::string::npos)
-    GTEST_SKIP() << "finding: the localizer's GPS start has no outlier rejection; with one multipath fix at the "
-                    "entry it exits 0 with no pose (localizer summary: "
-                 << l.run.err.substr(0, 300) << "...)";
+  EXPECT_NE(l.run.err.find("1 left out as outliers"), std::string::npos) << l.run.err;
   expect_bounded_localization("multipath at the entry", l, s, s.localizer.poses - 20, 0.1, 0.5);
 }
 

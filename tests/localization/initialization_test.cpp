@@ -89,9 +89,31 @@ TEST(GpsInitializer, NoisyFixesGiveAnHonestUncertainty) {
   EXPECT_GT(std::sqrt(r.covariance(2, 2)), 0.01);
 }
 
-TEST(GpsInitializer, BadFitIsNotReady) {
+TEST(GpsInitializer, OneWildFixIsLeftOut) {
   Track t = arc_track(6, 0.0, 1);
-  t.fixes[3] += Eigen::Vector2d(3.0, 0.0);  // one wild fix
+  t.fixes[3] += Eigen::Vector2d(3.0, 0.0);  // multipath
+  GpsInitializer init;
+  for (std::size_t k = 0; k < t.fixes.size(); ++k) init.add(t.fixes[k], Eigen::Matrix2d::Identity() * 1e-4, t.odometry[k]);
+  const GpsInitResult r = init.result();
+  ASSERT_TRUE(r.ready);
+  EXPECT_EQ(r.rejected, 1u);
+  EXPECT_NEAR(r.rms_m, 0.0, 1e-9);
+  const Pose2 truth = Pose2(12.0, -4.0, 0.7).compose(t.odometry.back());
+  EXPECT_LT(translation_distance(r.pose, truth), 1e-9);
+  EXPECT_LT(heading_distance(r.pose, truth), 1e-9);
+}
+
+TEST(GpsInitializer, WildFixesOutnumberingTheRestAreNotReady) {
+  Track t = arc_track(6, 0.0, 1);
+  for (int k : {1, 2, 4, 5}) t.fixes[k] += Eigen::Vector2d(3.0 * k, -2.0 * k);  // no three agree
+  GpsInitializer init;
+  for (std::size_t k = 0; k < t.fixes.size(); ++k) init.add(t.fixes[k], Eigen::Matrix2d::Identity() * 1e-4, t.odometry[k]);
+  EXPECT_FALSE(init.result().ready);
+}
+
+TEST(GpsInitializer, ScatteredFixesGiveABadFitThatIsNotReady) {
+  // Every fix off by about 0.6 m: all within the outlier gate, the fit RMS above max_rms_m.
+  const Track t = arc_track(6, 0.6, 5);
   GpsInitializer init;
   for (std::size_t k = 0; k < t.fixes.size(); ++k) init.add(t.fixes[k], Eigen::Matrix2d::Identity() * 1e-4, t.odometry[k]);
   EXPECT_FALSE(init.result().ready);

@@ -1,7 +1,7 @@
 #pragma once
-// A small synthetic world for the localizer tests: a rectangular loop street between
+// Small synthetic worlds for the localizer tests: a rectangular loop street between
 // walls, two blocks and pillars (every direction constrained), and a straight entry
-// street to the west of it that the map does not cover. Maps are built from known poses
+// street to the west of it that the map does not cover; a tunnel between two streets. Maps are built from known poses
 // with exact ray-cast scans (tests/support/synthetic_world.hpp); drives have seeded,
 // slightly biased odometry.
 #include <cmath>
@@ -69,16 +69,18 @@ inline std::vector<Eigen::Vector2d> loop_corners(double inset_m = 0.0, int laps 
   return c;
 }
 
-inline LaserScan scan_at(const World& w, const Pose2& pose, double t, unsigned seed, double noise_m = 0.01) {
+inline LaserScan scan_at(const World& w, const Pose2& pose, double t, unsigned seed, double noise_m = 0.01,
+                         double max_range_m = 80.0) {
   LaserSpec spec;
   spec.range_noise_m = noise_m;
+  spec.max_range_m = max_range_m;
   LaserScan s = testing::make_scan(w, pose, spec, seed);
   s.timestamp_s = t;
   return s;
 }
 
 /// A map with one frame per pose (exact poses, preprocessed exact scans), georeferenced.
-inline Map make_map(const World& w, const std::vector<Pose2>& poses) {
+inline Map make_map(const World& w, const std::vector<Pose2>& poses, double max_range_m = 80.0) {
   Map m;
   m.georeferenced = true;
   m.origin = {31.2005, 121.4310, 14.0};
@@ -88,7 +90,8 @@ inline Map make_map(const World& w, const std::vector<Pose2>& poses) {
     f.timestamp_s = static_cast<double>(k);
     f.pose = poses[k];
     f.covariance = Eigen::Matrix3d::Zero();
-    f.scan = scan::preprocess(scan_at(w, poses[k], 0.0, 1000 + static_cast<unsigned>(k), 0.0), SensorMounting{},
+    f.scan = scan::preprocess(scan_at(w, poses[k], 0.0, 1000 + static_cast<unsigned>(k), 0.0, max_range_m),
+                              SensorMounting{},
                               scan::PreprocessConfig{})
                  .points;
     m.frames.push_back(std::move(f));
@@ -104,7 +107,7 @@ struct SimDrive {
 
 /// Scans along `truth` every 0.2 s with odometry that has a 2 % scale error, a turn
 /// bias and seeded noise.
-inline SimDrive make_drive(const World& w, const std::vector<Pose2>& truth, unsigned seed) {
+inline SimDrive make_drive(const World& w, const std::vector<Pose2>& truth, unsigned seed, double max_range_m = 80.0) {
   SimDrive d;
   d.truth = truth;
   std::mt19937 rng(seed);
@@ -119,9 +122,32 @@ inline SimDrive make_drive(const World& w, const std::vector<Pose2>& truth, unsi
       odo = odo.compose(noisy);
     }
     d.odometry.push_back(odo);
-    d.scans.push_back(scan_at(w, truth[k], 0.2 * static_cast<double>(k + 1), seed * 7919u + static_cast<unsigned>(k)));
+    d.scans.push_back(scan_at(w, truth[k], 0.2 * static_cast<double>(k + 1), seed * 7919u + static_cast<unsigned>(k),
+                              0.01, max_range_m));
   }
   return d;
+}
+
+/// A road tunnel: a street with pillars and parked boxes (x from -40 to 0), 120 m
+/// between two smooth walls 10 m apart (x from 0 to 120), a street again (to 160). With
+/// a laser of 20 m, scans from x = 20 to 100 see only the walls: the position along x is
+/// unconstrained there, across it and the heading are not.
+inline World tunnel_world() {
+  World w;
+  w.segments.push_back({{-40, -6}, {0, -6}});
+  w.segments.push_back({{-40, 6}, {0, 6}});
+  w.segments.push_back({{0, -5}, {120, -5}});
+  w.segments.push_back({{0, 5}, {120, 5}});
+  w.segments.push_back({{120, -6}, {160, -6}});
+  w.segments.push_back({{120, 6}, {160, 6}});
+  for (const double x0 : {-40.0, 120.0}) {
+    for (double x = x0 + 3; x < x0 + 40; x += 7) {
+      w.circles.push_back({{x, -4.0}, 0.35});
+      w.circles.push_back({{x + 3.5, 4.2}, 0.35});
+      w.add_box(x + 1.5, -6.0, x + 2.7, -5.2);
+    }
+  }
+  return w;
 }
 
 inline Eigen::Matrix3d start_covariance(double sigma_m, double sigma_rad) {

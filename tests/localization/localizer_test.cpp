@@ -191,7 +191,7 @@ TEST_F(LocalizerWorld, TimeGoingBackwardsDropsTheScanWithoutAJump) {
   EXPECT_LT(translation_distance(back.pose, last.pose), 1e-12);
   LaserScan same = d.scans[29];
   EXPECT_TRUE(loc.process(same, far).dropped);
-  EXPECT_LT(translation_distance(loc.filter().mean(), last.pose), 1e-12);
+  EXPECT_LT(translation_distance(loc.filter().pose(), last.pose), 1e-12);
   EXPECT_EQ(loc.stats().dropped, 2u);
   // The next scan continues from where the estimate was.
   const ScanResult next = loc.process(d.scans[30], d.odometry[30]);
@@ -200,11 +200,22 @@ TEST_F(LocalizerWorld, TimeGoingBackwardsDropsTheScanWithoutAJump) {
   EXPECT_EQ(next.status, LocalizationStatus::kMatched);
 }
 
+// A calibration known exactly (the prior sigmas tiny): the prediction is deterministic.
+LocalizerConfig certain_calibration(LocalizerConfig cfg, double scale = 0.0, double bias_rad_per_m = 0.0) {
+  cfg.calibration.initial_scale = scale;
+  cfg.calibration.scale_sigma = 1e-9;
+  cfg.calibration.initial_heading_bias_rad_per_m = bias_rad_per_m;
+  cfg.calibration.heading_bias_sigma_rad_per_m = 1e-12;
+  cfg.calibration.scale_random_walk_per_sqrt_km = 0.0;
+  cfg.calibration.heading_bias_random_walk_rad_per_m_per_sqrt_km = 0.0;
+  return cfg;
+}
+
 TEST_F(LocalizerWorld, ArcProcessModelIsEquationFive) {
   const SimDrive d = loctest::make_drive(*world_, loctest::polyline_path(loctest::loop_corners(0.6), 0.6), 17);
   LocalizerConfig cfg;
   cfg.process_model = ProcessModel::kArc;
-  Localizer loc(*map_, cfg);
+  Localizer loc(*map_, certain_calibration(cfg));
   // A (nearly) certain start: the UKF mean then follows eq. (5) exactly.
   loc.initialize(d.truth[0], loctest::start_covariance(1e-6, 1e-7), d.odometry[0]);
   const ScanResult r = loc.process(d.scans[1], d.odometry[1]);
@@ -215,12 +226,52 @@ TEST_F(LocalizerWorld, ArcProcessModelIsEquationFive) {
 
 TEST_F(LocalizerWorld, RelativePoseProcessModelComposesTheOdometry) {
   const SimDrive d = loctest::make_drive(*world_, loctest::polyline_path(loctest::loop_corners(0.6), 0.6), 17);
-  Localizer loc(*map_, LocalizerConfig{});
+  Localizer loc(*map_, certain_calibration(LocalizerConfig{}));
   loc.initialize(d.truth[0], loctest::start_covariance(1e-6, 1e-7), d.odometry[0]);
   const ScanResult r = loc.process(d.scans[1], d.odometry[1]);
   const Pose2 expected = d.truth[0].compose(d.odometry[0].between(d.odometry[1]));
   EXPECT_LT(translation_distance(r.predicted, expected), 1e-8);
   EXPECT_LT(heading_distance(r.predicted, expected), 1e-8);
+}
+
+TEST_F(LocalizerWorld, PredictionAppliesTheCalibration) {
+  const SimDrive d = loctest::make_drive(*world_, loctest::polyline_path(loctest::loop_corners(0.6), 0.6), 17);
+  // Odometry reading 2 % long and drifting 0.01 rad/m: s = 1/1.02 - 1, b = -0.01.
+  const double s = 1.0 / 1.02 - 1.0, b = -0.01;
+  for (const ProcessModel model : {ProcessModel::kRelativePose, ProcessModel::kArc}) {
+    LocalizerConfig cfg;
+    cfg.process_model = model;
+    Localizer loc(*map_, certain_calibration(cfg, s, b));
+    loc.initialize(d.truth[0], loctest::start_covariance(1e-6, 1e-7), d.odometry[0]);
+    const ScanResult r = loc.process(d.scans[1], d.odometry[1]);
+    const OdometryStep step = odometry_step(model, d.odometry[0], d.odometry[1], cfg.motion);
+    const Pose2 expected = d.truth[0].compose(filter::corrected_motion(step.motion, step.distance_m, s, b));
+    EXPECT_LT(translation_distance(r.predicted, expected), 1e-8);
+    EXPECT_LT(heading_distance(r.predicted, expected), 1e-8);
+    // By hand: the 0.6 m step east is 0.6 / 1.02 m long and turned by -0.003 rad.
+    const Pose2 step_true = d.truth[0].between(r.predicted);
+    EXPECT_NEAR(std::hypot(step_true.x, step_true.y), std::hypot(step.motion.x, step.motion.y) / 1.02, 1e-9);
+    EXPECT_NEAR(angle_diff(step_true.heading, step.motion.heading), b * step.distance_m, 1e-9);
+    EXPECT_NEAR(r.calibration.scale, s, 1e-12);
+  }
+}
+
+TEST(MeasurementNoise, AddsTheMapTermsAndNeverShrinksADirection) {
+  LocalizerConfig cfg;
+  MapMatch m;
+  m.attempted = m.verified = true;
+  m.frames_fused = 3;
+  m.covariance = Eigen::Vector3d(1e4, 4e-4, 1e-5).asDiagonal();  // a tunnel along x
+  m.frame_covariance = Eigen::Vector3d(0.01, 0.02, 1e-4).asDiagonal();
+  const Eigen::Matrix3d n = measurement_noise(m, cfg);
+  // 4 x ICP + the frames' covariance + the floor, not divided by the 3 frames (they share their error).
+  EXPECT_NEAR(n(0, 0), 4e4 + 0.01 + 0.03 * 0.03, 1e-9);
+  EXPECT_NEAR(n(1, 1), 4.0 * 4e-4 + 0.02 + 0.03 * 0.03, 1e-12);
+  EXPECT_NEAR(n(2, 2), 4.0 * 1e-5 + 1e-4 + 0.006 * 0.006, 1e-12);
+  EXPECT_EQ(filter::observed_part(Pose2(), n, cfg.matcher.unobserved_sigma_m).dimensions, 2);
+  // An untrusted match enters nowhere.
+  m.verified = false;
+  EXPECT_EQ(filter::observed_part(Pose2(), measurement_noise(m, cfg), cfg.matcher.unobserved_sigma_m).dimensions, 0);
 }
 
 TEST_F(LocalizerWorld, NotInitializedProcessesNothing) {

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -136,6 +137,14 @@ TEST_F(LocalizerTool, StartsFromGpsAndWritesEveryOutput) {
   for (const char* key : {"localizer summary", "matched", "odometry", "lost", "latency", "median", "p99",
                           "real time", "loaded in", "GPS:"})
     EXPECT_NE(e.err.find(key), std::string::npos) << key << "\n" << e.err;
+  // The odometry calibration estimated on the way: the drive's odometry reads 2 % long.
+  const auto at = e.err.find("estimated scale ");
+  ASSERT_NE(at, std::string::npos) << e.err;
+  double scale_percent = 0.0, sigma_percent = 0.0;
+  ASSERT_EQ(std::sscanf(e.err.c_str() + at, "estimated scale %lf %% +- %lf %%", &scale_percent, &sigma_percent), 2)
+      << e.err;
+  EXPECT_NEAR(scale_percent, 100.0 * (1.0 / 1.02 - 1.0), 3.0 * sigma_percent) << e.err;
+  EXPECT_LT(sigma_percent, 1.0);
 
   const io::PoseTable t = io::read_pose_csv(poses.string());
   const std::vector<std::string> extra = {"sigma_x", "sigma_y", "sigma_heading", "status", "frame_id", "icp_inliers",

@@ -1,6 +1,7 @@
 // Section 4.2's map matching (eq. (6)) and the combination of matches of one scan.
 #include <gtest/gtest.h>
 
+#include "filter/pose_measurement.hpp"
 #include "localization/map_matcher.hpp"
 #include "loc_fixture.hpp"
 
@@ -79,6 +80,40 @@ TEST(MapMatcher, TwoDisagreeingMatchesKeepTheOneExplainingMore) {
   const MapMatch c = combine_matches(v, Pose2(0, 0, 0), MapMatcherConfig{});
   EXPECT_EQ(c.frames_fused, 1);
   EXPECT_NEAR(c.pose.x, 1.0, 1e-15);
+}
+
+// A match in a tunnel along x: ICP's 100 m along the axis, the pose kept at the
+// prediction there.
+MapMatch degenerate_member(const Pose2& pose, double inlier_ratio) {
+  MapMatch m = member(pose, inlier_ratio);
+  m.covariance = Eigen::Vector3d(1e4, 4e-4, 1e-5).asDiagonal();
+  m.icp.degenerate = true;
+  return m;
+}
+
+TEST(MapMatcher, DegenerateMatchesAreComparedOnlyWhereTheyConstrain) {
+  // 0.8 m apart along the tunnel (beyond the 0.2 m tolerance), 1 cm across it: they agree.
+  const std::vector<MapMatch> v = {degenerate_member(Pose2(10.0, 2.00, 0.10), 0.9),
+                                   degenerate_member(Pose2(10.8, 2.01, 0.10), 0.6)};
+  const MapMatch c = combine_matches(v, Pose2(10.0, 2.0, 0.1), MapMatcherConfig{});
+  EXPECT_EQ(c.frames_fused, 2);
+  EXPECT_NEAR(c.pose.y, (0.9 * 2.00 + 0.6 * 2.01) / 1.5, 1e-12);
+  // Across the axis they still disagree beyond the tolerance.
+  const std::vector<MapMatch> w = {degenerate_member(Pose2(10.0, 2.0, 0.1), 0.9),
+                                   degenerate_member(Pose2(10.0, 2.5, 0.1), 0.6)};
+  EXPECT_EQ(combine_matches(w, Pose2(10.0, 2.0, 0.1), MapMatcherConfig{}).frames_fused, 1);
+}
+
+TEST(MapMatcher, CombinationNeverShrinksAnUnconstrainedDirection) {
+  // One member constrains the axis, one does not: the combination averages the poses
+  // and the covariances with the same weights, so the axis stays unconstrained
+  // (a single member's barely constrained axis is not trusted over the others).
+  const std::vector<MapMatch> v = {member(Pose2(10.0, 2.0, 0.1), 0.6), degenerate_member(Pose2(10.5, 2.0, 0.1), 0.9)};
+  const MapMatch c = combine_matches(v, Pose2(10.5, 2.0, 0.1), MapMatcherConfig{});
+  EXPECT_EQ(c.frames_fused, 2);
+  EXPECT_NEAR(c.covariance(0, 0), (0.6 * 0.01 + 0.9 * 1e4) / 1.5, 1e-9);
+  EXPECT_NEAR(c.covariance(1, 1), (0.6 * 0.04 + 0.9 * 4e-4) / 1.5, 1e-12);
+  EXPECT_EQ(filter::observed_part(c.pose, c.covariance, MapMatcherConfig{}.unobserved_sigma_m).dimensions, 2);
 }
 
 TEST(MapMatcher, NoFrameInReachIsNotAnAttempt) {
