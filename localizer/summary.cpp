@@ -1,23 +1,15 @@
 #include "localizer/summary.hpp"
 
 #include <algorithm>
-#include <cstdarg>
 #include <cstdio>
+
+#include "app/text_format.hpp"
 
 namespace umbra::localizer {
 namespace {
 
-std::string fmt(const char* format, ...) __attribute__((format(printf, 1, 2)));
-std::string fmt(const char* format, ...) {
-  char buf[512];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buf, sizeof(buf), format, args);
-  va_end(args);
-  return buf;
-}
-
-unsigned long long u(std::uint64_t v) { return static_cast<unsigned long long>(v); }
+using app::ull;
+using app::format;
 
 double share(std::uint64_t part, std::uint64_t whole) {
   return whole ? 100.0 * static_cast<double>(part) / static_cast<double>(whole) : 0.0;
@@ -37,34 +29,34 @@ double quantile(std::vector<double> v, double q) {
 std::string format_summary(const RunReport& r) {
   const auto& s = r.stats;
   std::string out = "localizer summary\n";
-  out += fmt("  map        %s: %zu frames, %zu points, %s, loaded in %.3f s\n", r.map_path.c_str(), r.map_frames,
+  out += format("  map        %s: %zu frames, %zu points, %s, loaded in %.3f s\n", r.map_path.c_str(), r.map_frames,
              r.map_points, r.georeferenced ? "georeferenced" : "NOT georeferenced (latitude/longitude written as nan)",
              r.map_load_s);
-  out += fmt("  log        %s: %llu lines, %llu scans, %llu odometry, %llu GPS; skipped %llu malformed, %llu "
+  out += format("  log        %s: %llu lines, %llu scans, %llu odometry, %llu GPS; skipped %llu malformed, %llu "
              "non-increasing time, %llu without odometry\n",
-             r.log_path.c_str(), u(r.log.lines), u(r.log.scans()), u(r.log.odometry), u(r.log.gps), u(r.log.malformed),
-             u(r.log.non_increasing), u(r.stream.dropped_no_odometry));
-  out += fmt("  start      %s; %llu scans before it (no pose)\n", r.start.c_str(), u(r.scans_before_start));
-  out += fmt("  scans      %llu localized: matched %.1f %%, odometry %.1f %%, lost %.1f %%\n", u(s.scans),
+             r.log_path.c_str(), ull(r.log.lines), ull(r.log.scans()), ull(r.log.odometry), ull(r.log.gps), ull(r.log.malformed),
+             ull(r.log.non_increasing), ull(r.stream.dropped_no_odometry));
+  out += format("  start      %s; %llu scans before it (no pose)\n", r.start.c_str(), ull(r.scans_before_start));
+  out += format("  scans      %llu localized: matched %.1f %%, odometry %.1f %%, lost %.1f %%\n", ull(s.scans),
              share(s.matched, s.scans), share(s.odometry, s.scans), share(s.lost, s.scans));
-  out += fmt("  details    %llu not matchable (invalid ranges / too few points), %llu outside the map, %llu gated, "
+  out += format("  details    %llu not matchable (invalid ranges / too few points), %llu outside the map, %llu gated, "
              "%llu dropped (time did not advance), %llu recovery searches, %llu re-acquisitions, %llu numerical "
              "failures\n",
-             u(s.skipped), u(s.outside_map), u(s.gated), u(s.dropped), u(s.searches), u(s.recoveries),
-             u(s.numerical_failures));
+             ull(s.skipped), ull(s.outside_map), ull(s.gated), ull(s.dropped), ull(s.searches), ull(s.recoveries),
+             ull(s.numerical_failures));
   if (r.calibration_states != "none") {
     const auto& c = r.calibration;
-    out += fmt("  odometry   estimated scale %+.3f %% +- %.3f %% (true distance = odometry distance x (1 + s))",
+    out += format("  odometry   estimated scale %+.3f %% +- %.3f %% (true distance = odometry distance x (1 + s))",
                100.0 * c.scale, 100.0 * c.scale_sigma);
     if (r.calibration_states == "scale_and_heading_bias")
-      out += fmt(", heading bias %+.5f +- %.5f rad/m", c.heading_bias_rad_per_m, c.heading_bias_sigma_rad_per_m);
+      out += format(", heading bias %+.5f +- %.5f rad/m", c.heading_bias_rad_per_m, c.heading_bias_sigma_rad_per_m);
     out += "\n";
   }
-  out += fmt("  latency    median %.3f ms, p99 %.3f ms, max %.3f ms per scan (wall clock; CPU time: median %.3f, "
+  out += format("  latency    median %.3f ms, p99 %.3f ms, max %.3f ms per scan (wall clock; CPU time: median %.3f, "
              "p99 %.3f, max %.3f ms)\n",
              quantile(r.latency_ms, 0.5), quantile(r.latency_ms, 0.99), quantile(r.latency_ms, 1.0),
              quantile(r.cpu_ms, 0.5), quantile(r.cpu_ms, 0.99), quantile(r.cpu_ms, 1.0));
-  out += fmt("  real time  %.1fx (log %.1f s in %.2f s wall; per-scan work %.3f s)\n",
+  out += format("  real time  %.1fx (log %.1f s in %.2f s wall; per-scan work %.3f s)\n",
              r.wall_s > 0.0 ? r.log_span_s / r.wall_s : 0.0, r.log_span_s, r.wall_s, r.work_s);
   return out;
 }

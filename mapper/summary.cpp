@@ -1,68 +1,60 @@
 #include "mapper/summary.hpp"
 
-#include <cstdarg>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "app/text_format.hpp"
+
 namespace umbra::mapper {
 namespace {
 
-std::string fmt(const char* format, ...) __attribute__((format(printf, 1, 2)));
-std::string fmt(const char* format, ...) {
-  char buf[512];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buf, sizeof(buf), format, args);
-  va_end(args);
-  return buf;
-}
-
-unsigned long long u(std::uint64_t v) { return static_cast<unsigned long long>(v); }
+using app::ull;
+using app::format;
 
 }  // namespace
 
 std::string format_summary(const CollectedDrive& d, const mapping::MappingResult* r, double total_s) {
   std::string s = "mapper summary\n";
-  s += fmt("  log        %llu lines: %llu scans (%llu FLASER, %llu ROBOTLASER1), %llu odometry, %llu GPS\n", u(d.log.lines),
-           u(d.log.scans()), u(d.log.flaser), u(d.log.robotlaser), u(d.log.odometry), u(d.log.gps));
-  s += fmt("  skipped    %llu malformed, %llu unknown type, %llu non-increasing time, %llu invalid ranges, "
+  s += format("  log        %llu lines: %llu scans (%llu FLASER, %llu ROBOTLASER1), %llu odometry, %llu GPS\n", ull(d.log.lines),
+           ull(d.log.scans()), ull(d.log.flaser), ull(d.log.robotlaser), ull(d.log.odometry), ull(d.log.gps));
+  s += format("  skipped    %llu malformed, %llu unknown type, %llu non-increasing time, %llu invalid ranges, "
            "%llu scans/fixes without odometry\n",
-           u(d.log.malformed), u(d.log.unknown), u(d.log.non_increasing), u(d.log.invalid_ranges),
-           u(d.scans_dropped_no_odometry));
-  s += fmt("  frames     %zu map frames from %llu scans, %llu points (%llu foliage, %llu poorly fitted points removed)\n",
-           d.frames.size(), u(d.scans), u(d.preprocessed_points), u(d.foliage_points), u(d.poor_fit_points));
-  s += fmt("  gps        %llu fixes, %llu accepted%s\n", u(d.fixes), u(d.fixes_accepted),
+           ull(d.log.malformed), ull(d.log.unknown), ull(d.log.non_increasing), ull(d.log.invalid_ranges),
+           ull(d.scans_dropped_no_odometry));
+  s += format("  frames     %zu map frames from %llu scans, %llu points (%llu foliage, %llu poorly fitted points removed)\n",
+           d.frames.size(), ull(d.scans), ull(d.preprocessed_points), ull(d.foliage_points), ull(d.poor_fit_points));
+  s += format("  gps        %llu fixes, %llu accepted%s\n", ull(d.fixes), ull(d.fixes_accepted),
            d.has_origin ? "" : "  -> no usable GPS: the map is in the odometry frame, first pose fixed");
   if (!r) return s;
-  s += fmt("  network    sequential %zu/%zu, loops %zu/%zu, dense %zu/%zu (kept/tried); %zu registration constraints "
+  s += format("  network    sequential %zu/%zu, loops %zu/%zu, dense %zu/%zu (kept/tried); %zu registration constraints "
            "dropped as outliers after the solve\n",
            r->sequential.kept, r->sequential.tried, r->loops.kept, r->loops.tried, r->dense.kept, r->dense.tried,
            r->outliers_dropped);
-  s += fmt("  loop seeds %zu correlative searches, %zu found a match; %zu large closures never confirmed\n",
+  s += format("  loop seeds %zu correlative searches, %zu found a match; %zu large closures never confirmed\n",
            r->correlative_searches, r->correlative_found, r->loops_unconfirmed);
-  s += fmt("  anchors    %zu GPS fixes used (%zu not near a frame, %zu rejected as multipath), %zu pose priors, "
+  s += format("  anchors    %zu GPS fixes used (%zu not near a frame, %zu rejected as multipath), %zu pose priors, "
            "%zu GPS relative constraints\n",
            r->gps.fixes_used, r->gps.fixes_unmatched, r->gps_outliers, r->gps.pose_priors, r->gps.relative);
-  s += fmt("  weights    registration covariances x%.3g, odometry covariances x%.3g (after calibration)\n",
+  s += format("  weights    registration covariances x%.3g, odometry covariances x%.3g (after calibration)\n",
            r->registration_scale, r->odometry_scale);
   const auto& f = r->final_solve;
   if (!f.mahalanobis.positions.empty()) {
     double sum = 0.0, worst = 0.0;
     for (double m : f.mahalanobis.positions) sum += m * m, worst = std::max(worst, m);
-    s += fmt("  gps fit    residuals RMS %.2f sigma, worst %.2f sigma over %zu fixes\n",
+    s += format("  gps fit    residuals RMS %.2f sigma, worst %.2f sigma over %zu fixes\n",
              std::sqrt(sum / static_cast<double>(f.mahalanobis.positions.size())), worst, f.mahalanobis.positions.size());
   }
-  s += fmt("  optimiser  %d Lu-Milios rounds (%s), %zu incremental solves while closing loops\n", f.rounds,
+  s += format("  optimiser  %d Lu-Milios rounds (%s), %zu incremental solves while closing loops\n", f.rounds,
            f.converged ? "converged" : "NOT converged", r->incremental_solves);
   for (std::size_t k = 0; k < f.round_stats.size(); ++k) {
     const auto& rs = f.round_stats[k];
-    s += fmt("    round %zu  chi2 %.6g -> %.6g   largest update %.3g m, %.3g deg   %.3f s\n", k + 1, rs.chi2_before,
+    s += format("    round %zu  chi2 %.6g -> %.6g   largest update %.3g m, %.3g deg   %.3f s\n", k + 1, rs.chi2_before,
              rs.chi2_after, rs.max_update_translation_m, rs.max_update_heading_rad * 57.29577951308232, rs.time_s);
   }
-  s += fmt("  time       read+preprocess %.2fs", d.seconds);
-  for (const auto& t : r->times) s += fmt(", %s %.2fs", t.name.c_str(), t.seconds);
-  s += fmt(", total %.2fs\n", total_s);
+  s += format("  time       read+preprocess %.2fs", d.seconds);
+  for (const auto& t : r->times) s += format(", %s %.2fs", t.name.c_str(), t.seconds);
+  s += format(", total %.2fs\n", total_s);
   return s;
 }
 
