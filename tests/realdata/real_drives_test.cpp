@@ -21,6 +21,17 @@ struct Drive {
 
 std::string dataset(const std::string& file) { return std::string(UMBRA_DATASETS) + "/" + file; }
 
+/// Scores `poses` against `truth` and checks the bounds; prints what was measured.
+Score expect_within(const std::string& what, const std::string& truth, const std::string& origin,
+                    const std::string& poses, const std::string& dir, double rmse_m, double max_m) {
+  const Score s = evaluate(truth, origin, poses, dir);
+  EXPECT_TRUE(s.ok) << what << ": " << s.error;
+  std::printf("[ measured ] %s: %s\n", what.c_str(), describe(s).c_str());
+  EXPECT_LE(s.rmse_m, rmse_m) << what;
+  EXPECT_LE(s.max_m, max_m) << what;
+  return s;
+}
+
 void map_and_localize(const Drive& d) {
   const std::string name = d.name;
   if (!fs::exists(dataset(name + "-map.log.gz")) || !fs::exists(dataset(name + "-loc.log.gz")))
@@ -32,20 +43,13 @@ void map_and_localize(const Drive& d) {
   const RunResult m = run({bin("mapper"), "--log", dataset(name + "-map.log.gz"), "--out", map, "--poses", frames,
                            "--no-picture", "--quiet"});
   expect_success(m);
-  const Score ms = evaluate(dataset(name + "-map.gt.tum"), origin, frames, dir);
-  ASSERT_TRUE(ms.ok) << ms.error;
-  std::printf("[ measured ] %s map: %s\n", d.name, describe(ms).c_str());
-  EXPECT_LE(ms.rmse_m, d.map_rmse_m);
-  EXPECT_LE(ms.max_m, d.map_max_m);
+  expect_within(name + " map", dataset(name + "-map.gt.tum"), origin, frames, dir, d.map_rmse_m, d.map_max_m);
 
   const RunResult l = run({bin("localizer"), "--map", map, "--log", dataset(name + "-loc.log.gz"), "--poses", poses});
   expect_success(l);
-  const Score ls = evaluate(dataset(name + "-loc.gt.tum"), origin, poses, dir);
-  ASSERT_TRUE(ls.ok) << ls.error;
-  std::printf("[ measured ] %s localization: %s\n", d.name, describe(ls).c_str());
-  EXPECT_LE(ls.rmse_m, d.loc_rmse_m);
-  EXPECT_LE(ls.max_m, d.loc_max_m);
-  EXPECT_GE(ls.matched, ls.poses * 9 / 10) << "the localizer gave a pose for too few scans";
+  const Score ls =
+      expect_within(name + " localization", dataset(name + "-loc.gt.tum"), origin, poses, dir, d.loc_rmse_m, d.loc_max_m);
+  EXPECT_GE(ls.matched, ls.poses * 9 / 10) << "too few poses fall within the ground truth's time span";
 }
 
 // Measured (2026-12-12): map 0.079 m RMSE / 0.24 m max; localization 0.078 / 0.22.
