@@ -12,8 +12,8 @@ struct NmeaAngle {
   double resolution_deg = 0.0;  ///< one unit of the last written decimal of the minutes, in degrees
 };
 
-/// Decodes "4739.6894" + 'N' (is_longitude = false: 2 degree digits) or
-/// "12219.1113" + 'W' (is_longitude = true: 3 degree digits). Returns nullopt when
+/// Decodes "4521.3718" + 'N' (is_longitude = false: 2 degree digits) or
+/// "11834.5527" + 'W' (is_longitude = true: 3 degree digits). Returns nullopt when
 /// the text is malformed, the hemisphere is not N/S (E/W), minutes >= 60 or the
 /// angle is out of range.
 std::optional<NmeaAngle> decode_nmea_angle(std::string_view text, char hemisphere, bool is_longitude);

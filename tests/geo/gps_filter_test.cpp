@@ -10,8 +10,8 @@ namespace {
 GpsFix fix(int quality, int satellites = 12, double hdop = 0.8) {
   GpsFix f;
   f.timestamp_s = 100.0;
-  f.latitude_deg = 47.66149;
-  f.longitude_deg = -122.31853;
+  f.latitude_deg = 45.35620;
+  f.longitude_deg = -118.57588;
   f.altitude_m = 40.0;
   f.quality = quality;
   f.satellites = satellites;
@@ -91,7 +91,7 @@ TEST(FixCovariance, AddsQuantisationOfTheWrittenAngles) {
 
 TEST(ToMeasurements, KeepsAcceptedFixesInTheLocalFrame) {
   GpsFilterConfig c;
-  const LocalFrame frame({47.66149, -122.31853, 40.0});
+  const LocalFrame frame({45.35620, -118.57588, 40.0});
   std::vector<GpsFix> fixes = {fix(4), fix(0), fix(1), fix(5)};
   fixes[3].timestamp_s = 103.0;
   fixes[3].latitude_deg += 1e-4;  // about 11.1 m north

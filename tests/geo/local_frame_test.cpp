@@ -38,7 +38,7 @@ TEST(LocalFrame, MatchesGeographicLibCartConvertExample) {
 }
 
 TEST(LocalFrame, OriginMapsToZero) {
-  const GeodeticPoint o{47.66149, -122.31853, 40.0};
+  const GeodeticPoint o{45.35620, -118.57588, 40.0};
   const LocalFrame frame(o);
   EXPECT_LT(frame.to_enu(o).norm(), 1e-9);
   EXPECT_NEAR(frame.origin().latitude_deg, o.latitude_deg, 1e-15);
@@ -56,7 +56,7 @@ TEST(LocalFrame, SmallEastStepAtTheEquatorIsTheEllipsoidDegreeLength) {
 }
 
 TEST(LocalFrame, EastStepScalesWithThePrimeVerticalAtLatitude) {
-  for (double lat : {-60.0, 12.0, 47.66149, 70.0}) {
+  for (double lat : {-60.0, 12.0, 45.3562, 70.0}) {
     const LocalFrame frame({lat, 7.8, 100.0});
     const Eigen::Vector3d enu = frame.to_enu({lat, 7.8001, 100.0});
     EXPECT_NEAR(enu.x(), metres_per_degree_east(lat, 100.0) * 1e-4, 1e-6) << lat;
@@ -66,8 +66,8 @@ TEST(LocalFrame, EastStepScalesWithThePrimeVerticalAtLatitude) {
 TEST(LocalFrame, GeodeticEnuGeodeticRoundTripIsSubMillimetre) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> offset(-0.03, 0.03), height(-50.0, 300.0);
-  for (double lat0 : {-89.9, -60.0, -33.9, 0.0, 12.0, 47.66149, 48.01296, 70.0, 89.9}) {
-    for (double lon0 : {-179.99, -122.31853, 0.0, 7.8335, 179.99}) {
+  for (double lat0 : {-89.9, -60.0, -33.9, 0.0, 12.0, 45.3562, 51.0407, 70.0, 89.9}) {
+    for (double lon0 : {-179.99, -118.57588, 0.0, 6.2503, 179.99}) {
       const LocalFrame frame({lat0, lon0, 40.0});
       for (int k = 0; k < 20; ++k) {
         GeodeticPoint p{std::clamp(lat0 + offset(rng), -90.0, 90.0), lon0 + offset(rng), height(rng)};
@@ -87,7 +87,7 @@ TEST(LocalFrame, GeodeticEnuGeodeticRoundTripIsSubMillimetre) {
 }
 
 TEST(LocalFrame, TwoDimensionalPointLiesAtTheOriginAltitude) {
-  const LocalFrame frame({48.01296, 7.8335, 280.0});
+  const LocalFrame frame({51.04068, 6.25033, 280.0});
   const Eigen::Vector2d en(800.0, -600.0);  // 1 km from the origin
   const GeodeticPoint p = frame.to_geodetic(en);
   EXPECT_NEAR(p.altitude_m, 280.0, 1e-12);
@@ -99,7 +99,7 @@ TEST(LocalFrame, TwoDimensionalPointLiesAtTheOriginAltitude) {
 }
 
 TEST(LocalFrame, AcceptsEigenExpressions) {
-  const LocalFrame frame({48.01296, 7.8335, 280.0});
+  const LocalFrame frame({51.04068, 6.25033, 280.0});
   const Eigen::Vector3d a(10.0, 20.0, 0.0), b(1.0, 2.0, 0.0);
   const GeodeticPoint p = frame.to_geodetic(a + b);  // 3 rows: up included
   EXPECT_LT((frame.to_enu(p) - Eigen::Vector3d(11.0, 22.0, 0.0)).norm(), 1e-6);
@@ -109,14 +109,14 @@ TEST(LocalFrame, AcceptsEigenExpressions) {
 }
 
 TEST(LocalFrame, CopiesAreIndependentAndEqual) {
-  const LocalFrame a({47.66149, -122.31853, 40.0});
+  const LocalFrame a({45.35620, -118.57588, 40.0});
   LocalFrame b({0.0, 0.0, 0.0});
   const LocalFrame c(a);
   b = a;
-  const GeodeticPoint p{47.662, -122.317, 41.0};
+  const GeodeticPoint p{45.357, -118.574, 41.0};
   EXPECT_LT((b.to_enu(p) - a.to_enu(p)).norm(), 1e-12);
   EXPECT_LT((c.to_enu(p) - a.to_enu(p)).norm(), 1e-12);
-  EXPECT_NEAR(b.origin().longitude_deg, -122.31853, 1e-15);
+  EXPECT_NEAR(b.origin().longitude_deg, -118.57588, 1e-15);
 }
 
 TEST(LocalFrame, RejectsAnInvalidOrigin) {

@@ -10,29 +10,29 @@ namespace {
 
 constexpr double kMinute4 = 1e-4 / 60.0;  // resolution of ddmm.mmmm, degrees
 
-TEST(DecodeNmeaAngle, DatasetValues) {
-  // intel-map.log.gz: "4739.6894 N 12219.1113 W"; freiburg: "4800.7776 N 00750.0100 E".
-  auto lat = decode_nmea_angle("4739.6894", 'N', false);
+TEST(DecodeNmeaAngle, HandComputedValues) {
+  // Four- and five-digit degree fields as CARMEN's NMEAGGA writes them.
+  auto lat = decode_nmea_angle("4521.3718", 'N', false);
   ASSERT_TRUE(lat);
-  EXPECT_NEAR(lat->degrees, 47.661490, 1e-12);  // 47 + 39.6894 / 60
+  EXPECT_NEAR(lat->degrees, 45.35619666666667, 1e-12);  // 45 + 21.3718 / 60
   EXPECT_NEAR(lat->resolution_deg, kMinute4, 1e-18);
-  auto lon = decode_nmea_angle("12219.1113", 'W', true);
+  auto lon = decode_nmea_angle("11834.5527", 'W', true);
   ASSERT_TRUE(lon);
-  EXPECT_NEAR(lon->degrees, -(122.0 + 19.1113 / 60.0), 1e-12);
-  EXPECT_NEAR(lon->degrees, -122.318522, 1e-6);
-  auto lat2 = decode_nmea_angle("4800.7776", 'N', false);
+  EXPECT_NEAR(lon->degrees, -(118.0 + 34.5527 / 60.0), 1e-12);
+  EXPECT_NEAR(lon->degrees, -118.575878, 1e-6);
+  auto lat2 = decode_nmea_angle("5102.4410", 'N', false);
   ASSERT_TRUE(lat2);
-  EXPECT_NEAR(lat2->degrees, 48.01296, 1e-12);
-  auto lon2 = decode_nmea_angle("00750.0100", 'E', true);
+  EXPECT_NEAR(lat2->degrees, 51.04068333333333, 1e-12);
+  auto lon2 = decode_nmea_angle("00615.0200", 'E', true);
   ASSERT_TRUE(lon2);
-  EXPECT_NEAR(lon2->degrees, 7.0 + 50.01 / 60.0, 1e-12);
+  EXPECT_NEAR(lon2->degrees, 6.0 + 15.02 / 60.0, 1e-12);
 }
 
 TEST(DecodeNmeaAngle, SouthWestNegativeAndCarmenDroppedLeadingZeros) {
-  // CARMEN prints the angle as a double ("%lf"): 007 deg 50.01 min becomes "750.010000".
-  auto lon = decode_nmea_angle("750.010000", 'W', true);
+  // CARMEN prints the angle as a double ("%lf"): 006 deg 15.02 min becomes "615.020000".
+  auto lon = decode_nmea_angle("615.020000", 'W', true);
   ASSERT_TRUE(lon);
-  EXPECT_NEAR(lon->degrees, -(7.0 + 50.01 / 60.0), 1e-12);
+  EXPECT_NEAR(lon->degrees, -(6.0 + 15.02 / 60.0), 1e-12);
   EXPECT_NEAR(lon->resolution_deg, 1e-6 / 60.0, 1e-20);
   auto lat = decode_nmea_angle("3351.5", 'S', false);
   ASSERT_TRUE(lat);
@@ -41,13 +41,13 @@ TEST(DecodeNmeaAngle, SouthWestNegativeAndCarmenDroppedLeadingZeros) {
   auto zero = decode_nmea_angle("0.0", 'N', false);  // the datasets' no-fix lines
   ASSERT_TRUE(zero);
   EXPECT_NEAR(zero->degrees, 0.0, 1e-15);
-  auto whole = decode_nmea_angle("4739", 'N', false);  // no decimals: 1 minute
+  auto whole = decode_nmea_angle("4521", 'N', false);  // no decimals: 1 minute
   ASSERT_TRUE(whole);
-  EXPECT_NEAR(whole->degrees, 47.65, 1e-12);
+  EXPECT_NEAR(whole->degrees, 45.35, 1e-12);
   EXPECT_NEAR(whole->resolution_deg, 1.0 / 60.0, 1e-15);
-  auto dot = decode_nmea_angle("4739.", 'N', false);  // a point without decimals
+  auto dot = decode_nmea_angle("4521.", 'N', false);  // a point without decimals
   ASSERT_TRUE(dot);
-  EXPECT_NEAR(dot->degrees, 47.65, 1e-12);
+  EXPECT_NEAR(dot->degrees, 45.35, 1e-12);
   EXPECT_NEAR(dot->resolution_deg, 1.0 / 60.0, 1e-15);
   auto limit = decode_nmea_angle("18000.0000", 'E', true);
   ASSERT_TRUE(limit);
@@ -55,34 +55,34 @@ TEST(DecodeNmeaAngle, SouthWestNegativeAndCarmenDroppedLeadingZeros) {
 }
 
 TEST(DecodeNmeaAngle, RejectsMalformedText) {
-  EXPECT_FALSE(decode_nmea_angle("4760.0000", 'N', false));  // minutes = 60
+  EXPECT_FALSE(decode_nmea_angle("4560.0000", 'N', false));  // minutes = 60
   EXPECT_FALSE(decode_nmea_angle("4799.1000", 'N', false));  // minutes = 99
   EXPECT_TRUE(decode_nmea_angle("4759.9999", 'N', false));
-  EXPECT_FALSE(decode_nmea_angle("4739.6894", 'X', false));  // bad hemisphere
-  EXPECT_FALSE(decode_nmea_angle("4739.6894", 'E', false));  // longitude letter for a latitude
-  EXPECT_FALSE(decode_nmea_angle("12219.1113", 'N', true));  // latitude letter for a longitude
-  EXPECT_FALSE(decode_nmea_angle("4739.6894", 'n', false));  // NMEA letters are upper case
+  EXPECT_FALSE(decode_nmea_angle("4521.3718", 'X', false));  // bad hemisphere
+  EXPECT_FALSE(decode_nmea_angle("4521.3718", 'E', false));  // longitude letter for a latitude
+  EXPECT_FALSE(decode_nmea_angle("11834.5527", 'N', true));  // latitude letter for a longitude
+  EXPECT_FALSE(decode_nmea_angle("4521.3718", 'n', false));  // NMEA letters are upper case
   EXPECT_FALSE(decode_nmea_angle("", 'N', false));
   EXPECT_FALSE(decode_nmea_angle(".5", 'N', false));
   EXPECT_FALSE(decode_nmea_angle("abc", 'N', false));
   EXPECT_FALSE(decode_nmea_angle("47a9.6894", 'N', false));
-  EXPECT_FALSE(decode_nmea_angle("4739.68.94", 'N', false));
-  EXPECT_FALSE(decode_nmea_angle("-4739.6894", 'N', false));
-  EXPECT_FALSE(decode_nmea_angle("4739.6894 ", 'N', false));
+  EXPECT_FALSE(decode_nmea_angle("4521.37.18", 'N', false));
+  EXPECT_FALSE(decode_nmea_angle("-4521.3718", 'N', false));
+  EXPECT_FALSE(decode_nmea_angle("4521.3718 ", 'N', false));
   EXPECT_FALSE(decode_nmea_angle("9100.0000", 'N', false));  // 91 degrees
   EXPECT_FALSE(decode_nmea_angle("9000.0001", 'N', false));  // just past the pole
   EXPECT_FALSE(decode_nmea_angle("18000.0001", 'E', true));
-  EXPECT_FALSE(decode_nmea_angle("12219.1113", 'N', false));  // 5 integer digits for a latitude
-  EXPECT_FALSE(decode_nmea_angle("122219.1113", 'E', true));  // 6 for a longitude
+  EXPECT_FALSE(decode_nmea_angle("11834.5527", 'N', false));  // 5 integer digits for a latitude
+  EXPECT_FALSE(decode_nmea_angle("118834.5527", 'E', true));  // 6 for a longitude
 }
 
 TEST(EncodeNmeaAngle, KnownValuesAndHemispheres) {
   char h = '?';
-  EXPECT_EQ(encode_nmea_angle(47.661490, false, 4, &h), "4739.6894");
+  EXPECT_EQ(encode_nmea_angle(45.3561966667, false, 4, &h), "4521.3718");
   EXPECT_EQ(h, 'N');
-  EXPECT_EQ(encode_nmea_angle(-(122.0 + 19.1113 / 60.0), true, 4, &h), "12219.1113");
+  EXPECT_EQ(encode_nmea_angle(-(118.0 + 34.5527 / 60.0), true, 4, &h), "11834.5527");
   EXPECT_EQ(h, 'W');
-  EXPECT_EQ(encode_nmea_angle(7.0 + 50.01 / 60.0, true, 4, &h), "00750.0100");
+  EXPECT_EQ(encode_nmea_angle(6.0 + 15.02 / 60.0, true, 4, &h), "00615.0200");
   EXPECT_EQ(h, 'E');
   EXPECT_EQ(encode_nmea_angle(-0.5, false, 2, &h), "0030.00");
   EXPECT_EQ(h, 'S');

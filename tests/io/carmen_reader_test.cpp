@@ -25,7 +25,7 @@ const char* kRobotLaser =
     "ROBOTLASER1 0 -0.5 1.0 0.5 50.0 0.01 0 3 1.0 2.5 3.25 3 10 20 30 "
     "0.9 2.2 1.6207963267948966 1.0 2.0 1.5707963267948966 0.5 0.1 0 0 0 12.5 laser 12.6\n";
 const char* kGga =
-    "NMEAGGA 0 100.000 4739.6894 N 12219.1113 W 4 12 0.8 39.97 39.97 0.0 0.0 0 100.000000 gps 100.000000\n";
+    "NMEAGGA 0 100.000 4521.3718 N 11834.5527 W 4 12 0.8 52.31 52.31 0.0 0.0 0 100.000000 gps 100.000000\n";
 
 std::string flaser_line(int n, double t, const std::string& poses = "0 0 0 0 0 0") {
   std::string s = "FLASER " + std::to_string(n);
@@ -164,11 +164,11 @@ TEST(CarmenReader, ReadsGgaFix) {
   const auto& g = std::get<GpsFix>(msgs.at(0));
   EXPECT_NEAR(g.timestamp_s, 100.0, 1e-12);
   EXPECT_NEAR(g.utc_s, 60.0, 1e-12);  // "100.000" = 00:01:00
-  EXPECT_NEAR(g.latitude_deg, 47.661490, 1e-12);
-  EXPECT_NEAR(g.longitude_deg, -(122.0 + 19.1113 / 60.0), 1e-12);
+  EXPECT_NEAR(g.latitude_deg, 45.0 + 21.3718 / 60.0, 1e-12);
+  EXPECT_NEAR(g.longitude_deg, -(118.0 + 34.5527 / 60.0), 1e-12);
   EXPECT_NEAR(g.latitude_resolution_deg, 1e-4 / 60.0, 1e-18);
   EXPECT_NEAR(g.longitude_resolution_deg, 1e-4 / 60.0, 1e-18);
-  EXPECT_NEAR(g.altitude_m, 39.97, 1e-12);
+  EXPECT_NEAR(g.altitude_m, 52.31, 1e-12);
   EXPECT_EQ(g.quality, 4);
   EXPECT_EQ(g.satellites, 12);
   EXPECT_NEAR(g.hdop, 0.8, 1e-15);
@@ -248,15 +248,15 @@ TEST(CarmenReader, MalformedLinesOfEveryKind) {
        "ROBOTLASER1 field 'angular_resolution': must not be zero"},
       {"ROBOTLASER1 0 -0.5 1 0.5 50 0.01 0 180.0 1\n",
        "ROBOTLASER1 field 'num_ranges': expected an integer, got '180.0'"},
-      {"NMEAGGA 0 100.000 4739.6894 X 12219.1113 W 4 12 0.8 39.97 39.97 0.0 0.0 0 100 gps 100\n",
+      {"NMEAGGA 0 100.000 4521.3718 X 11834.5527 W 4 12 0.8 52.31 52.31 0.0 0.0 0 100 gps 100\n",
        "NMEAGGA field 'lat_orient': expected N or S, got 'X'"},
-      {"NMEAGGA 0 100.000 4760.0000 N 12219.1113 W 4 12 0.8 39.97 39.97 0.0 0.0 0 100 gps 100\n",
-       "NMEAGGA field 'latitude': expected ddmm.mmmm with minutes < 60, got '4760.0000'"},
-      {"NMEAGGA 0 100.000 4739.6894 N 12219.1113 N 4 12 0.8 39.97 39.97 0.0 0.0 0 100 gps 100\n",
+      {"NMEAGGA 0 100.000 4560.0000 N 11834.5527 W 4 12 0.8 52.31 52.31 0.0 0.0 0 100 gps 100\n",
+       "NMEAGGA field 'latitude': expected ddmm.mmmm with minutes < 60, got '4560.0000'"},
+      {"NMEAGGA 0 100.000 4521.3718 N 11834.5527 N 4 12 0.8 52.31 52.31 0.0 0.0 0 100 gps 100\n",
        "NMEAGGA field 'long_orient': expected E or W, got 'N'"},
-      {"NMEAGGA 0 100.000 4739.6894 N 12219.1113 W a 12 0.8 39.97 39.97 0.0 0.0 0 100 gps 100\n",
+      {"NMEAGGA 0 100.000 4521.3718 N 11834.5527 W a 12 0.8 52.31 52.31 0.0 0.0 0 100 gps 100\n",
        "NMEAGGA field 'quality': expected an integer, got 'a'"},
-      {"NMEAGGA 0 1:00 4739.6894 N 12219.1113 W 4 12 0.8 39.97 39.97 0.0 0.0 0 100 gps 100\n",
+      {"NMEAGGA 0 1:00 4521.3718 N 11834.5527 W 4 12 0.8 52.31 52.31 0.0 0.0 0 100 gps 100\n",
        "NMEAGGA field 'utc': expected hhmmss.ss, got '1:00'"},
       {"PARAM robot_frontlaser_offset abc nohost 0\n",
        "PARAM field 'value': expected a number for robot_frontlaser_offset, got 'abc'"},
@@ -348,7 +348,7 @@ TEST(CarmenReader, GzipAndPlainGiveTheSameMessages) {
     CarmenReadStats stats;
     const auto msgs = read_all(path, {}, &stats);
     ASSERT_EQ(msgs.size(), 3u) << path;
-    EXPECT_NEAR(std::get<GpsFix>(msgs[0]).latitude_deg, 47.661490, 1e-12);
+    EXPECT_NEAR(std::get<GpsFix>(msgs[0]).latitude_deg, 45.0 + 21.3718 / 60.0, 1e-12);
     EXPECT_NEAR(std::get<OdometryReading>(msgs[1]).timestamp_s, 100.5, 1e-12);
     EXPECT_NEAR(std::get<LaserScan>(msgs[2]).ranges_m[2], 3.25f, 1e-6f);
     EXPECT_EQ(stats.scans(), 1u);

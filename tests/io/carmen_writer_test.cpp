@@ -91,7 +91,7 @@ TEST_P(WriteThenRead, EveryMessageTypeRoundTrips) {
   LaserScan fl = make_scan(361, 10.5, -kPi / 2, kPi / 360, false);
   fl.max_range_m = 80.0;
   const OdometryReading odom = make_odom(10.125);
-  const GpsFix north_west = make_fix(10.0, 47.661490, -122.3185216667);
+  const GpsFix north_west = make_fix(10.0, 45.3561966667, -118.5758783333);
   const GpsFix south_east = make_fix(11.0, -33.8688197, 151.2092955);
   SensorMounting mount;
   mount.laser_in_robot = Pose2(1.2345678901234, -0.1, 0.0123456789);
@@ -182,14 +182,14 @@ TEST(CarmenWriter, WritesTheDocumentedLayout) {
     o.timestamp_s = 100.0;
     o.pose = Pose2(1.5, -2.0, 0.25);
     w.odometry(o);
-    GpsFix g = make_fix(100.0, 47.661490, -122.3185216667);
+    GpsFix g = make_fix(100.0, 45.3561966667, -118.5758783333);
     g.utc_s = 60.0;
     w.gps(g);
     w.close();
   }
   EXPECT_EQ(test::read_bytes(dir + "a.log"),
             "ODOM 1.500000 -2.000000 0.250000 0.000000 0.000000 0 100.000000 umbra 100.000000\n"
-            "NMEAGGA 0 000100.000 4739.6894 N 12219.1113 W 4 11 0.7 281.125 281.125 0 0 0 100.000000 umbra "
+            "NMEAGGA 0 000100.000 4521.3718 N 11834.5527 W 4 11 0.7 281.125 281.125 0 0 0 100.000000 umbra "
             "100.000000\n");
 }
 

@@ -93,11 +93,11 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(DatasetLogWithoutScans, ReadDriveThrows) {
-  // The datasets' first GGA and ODOM lines, without any scan.
+  // A GGA and an ODOM line, without any scan.
   const std::string path = test::write_text(
       test::test_dir() + "no_scans.log",
       "PARAM robot_frontlaser_offset 0.0 nohost 0\n"
-      "NMEAGGA 0 100.000 4739.6894 N 12219.1113 W 4 12 0.8 39.97 39.97 0.0 0.0 0 100.000000 gps 100.000000\n"
+      "NMEAGGA 0 100.000 4521.3718 N 11834.5527 W 4 12 0.8 52.31 52.31 0.0 0.0 0 100.000000 gps 100.000000\n"
       "ODOM 0.000000 0.000000 0.000000 0 0 0 100.000000 robot 100.000000\n");
   CarmenReadStats stats;
   try {

@@ -24,8 +24,8 @@ PoseTable sample_table() {
   PoseRow a;
   a.timestamp_s = 100.123456;
   a.pose = Pose2(12.34567, -8.76543, 3.1);
-  a.latitude_deg = 47.661490123;
-  a.longitude_deg = -122.318530456;
+  a.latitude_deg = 45.356196123;
+  a.longitude_deg = -118.575878456;
   a.extra = {"0.05", "tracking"};
   PoseRow b;
   b.timestamp_s = 101.5;
@@ -60,8 +60,8 @@ TEST(PoseCsv, WriteThenReadRoundTrip) {
     EXPECT_LT(heading_distance(r.pose, t.rows[k].pose), 5e-7);
     EXPECT_EQ(r.extra, t.rows[k].extra);
   }
-  EXPECT_NEAR(back.rows[0].latitude_deg, 47.661490123, 5e-10);
-  EXPECT_NEAR(back.rows[0].longitude_deg, -122.318530456, 5e-10);
+  EXPECT_NEAR(back.rows[0].latitude_deg, 45.356196123, 5e-10);
+  EXPECT_NEAR(back.rows[0].longitude_deg, -118.575878456, 5e-10);
   EXPECT_TRUE(std::isnan(back.rows[1].latitude_deg));
   EXPECT_TRUE(std::isnan(back.rows[1].longitude_deg));
 }
@@ -196,19 +196,19 @@ TEST(ReadPoses, SniffsCsvAndTum) {
 
 TEST(Origin, WriteThenReadAndTheDatasetsFormat) {
   const std::string dir = test_dir();
-  write_origin(dir + "o.origin", {47.661490123, -122.318530456, 40.25});
-  EXPECT_EQ(read_bytes(dir + "o.origin"), "47.661490123 -122.318530456 40.250\n");
+  write_origin(dir + "o.origin", {45.356196123, -118.575878456, 40.25});
+  EXPECT_EQ(read_bytes(dir + "o.origin"), "45.356196123 -118.575878456 40.250\n");
   const auto o = read_origin(dir + "o.origin");
-  EXPECT_NEAR(o.latitude_deg, 47.661490123, 1e-12);
-  EXPECT_NEAR(o.longitude_deg, -122.318530456, 1e-12);
+  EXPECT_NEAR(o.latitude_deg, 45.356196123, 1e-12);
+  EXPECT_NEAR(o.longitude_deg, -118.575878456, 1e-12);
   EXPECT_NEAR(o.altitude_m, 40.25, 1e-12);
-  const auto d = read_origin(write_text(dir + "intel.origin", "47.66149000 -122.31853000 40.00\n"));
-  EXPECT_NEAR(d.longitude_deg, -122.31853, 1e-12);
+  const auto d = read_origin(write_text(dir + "site.origin", "45.35620000 -118.57588000 40.00\n"));
+  EXPECT_NEAR(d.longitude_deg, -118.57588, 1e-12);
 }
 
 TEST(Origin, MalformedFiles) {
   const std::string dir = test_dir();
-  const std::string p1 = write_text(dir + "1", "47.6 -122.3\n");
+  const std::string p1 = write_text(dir + "1", "45.3 -118.5\n");
   EXPECT_EQ(parse_error([&] { read_origin(p1); }), p1 + ":1: expected 'latitude longitude altitude', got 2 fields");
   const std::string p2 = write_text(dir + "2", "91 0 0\n");
   EXPECT_EQ(parse_error([&] { read_origin(p2); }), p2 + ":1: column 'latitude': out of range [-90, 90]");
