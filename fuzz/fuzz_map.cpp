@@ -1,5 +1,5 @@
 // libFuzzer target: the input as a map file decoded by io::decode_map, as it is and
-// with its checksums recomputed (map_reseal.hpp), so that mutations of the contents
+// with its checksums recomputed (tests/support/map_bytes.hpp), so that mutations of the contents
 // reach the plausibility checks. The documented failure is MapFormatError naming the
 // section, frame and field; any other exception escaping, a crash, a leak, an
 // allocation out of proportion to the input, UB or a hang is a bug.
@@ -16,7 +16,7 @@
 
 #include "io/error.hpp"
 #include "io/map_file.hpp"
-#include "map_reseal.hpp"
+#include "support/map_bytes.hpp"
 
 namespace {
 
@@ -60,7 +60,7 @@ void decode(const std::vector<std::uint8_t>& bytes) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::vector<std::uint8_t> bytes(data, data + size);
   decode(bytes);
-  umbra::fuzz::reseal(bytes);
+  umbra::map_bytes::reseal(bytes);
   decode(bytes);
   return 0;
 }

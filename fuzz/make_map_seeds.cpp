@@ -12,7 +12,7 @@
 
 #include "core/angles.hpp"
 #include "io/map_file.hpp"
-#include "map_reseal.hpp"
+#include "support/map_bytes.hpp"
 
 namespace {
 
@@ -71,14 +71,14 @@ int main(int argc, char** argv) {
   Bytes flipped = valid;
   flipped[valid.size() / 2] ^= 0x5A;
   write(dir + "corrupted-frame-byte.umap", flipped);
-  umbra::fuzz::reseal(flipped);  // the same change with valid checksums: reaches the checks
+  umbra::map_bytes::reseal(flipped);  // the same change with valid checksums: reaches the checks
   write(dir + "corrupted-frame-byte-resealed.umap", flipped);
   Bytes version = valid;
   version[10] = '2';
   write(dir + "corrupted-version.umap", version);
   Bytes frames = valid;
   frames[12 + 16 + 56] = 0xFF;  // HEAD frame count (after the 12-byte magic line and the header)
-  umbra::fuzz::reseal(frames);
+  umbra::map_bytes::reseal(frames);
   write(dir + "corrupted-frame-count-resealed.umap", frames);
   return 0;
 }

@@ -1,10 +1,10 @@
 #pragma once
 // Shared by the map file tests: synthetic maps, temporary folders, and an independent
-// reading of the layout in maps/README.md (offsets of sections and frames, and a
-// "reseal" that recomputes every checksum after a test patched the bytes on purpose).
+// reading of the layout in maps/README.md (offsets of sections and frames; the byte
+// fields and the "reseal" that recomputes every checksum after a test patched the bytes
+// on purpose are support/map_bytes.hpp, shared with the map fuzzer).
 #include <gtest/gtest.h>
 #include <unistd.h>
-#include <zlib.h>
 
 #include <cmath>
 #include <cstdint>
@@ -17,10 +17,18 @@
 #include <vector>
 
 #include "core/map.hpp"
+#include "support/map_bytes.hpp"
 
 namespace umbra::mapio::test {
 
-using Bytes = std::vector<std::uint8_t>;
+using map_bytes::Bytes;
+using map_bytes::crc;
+using map_bytes::reseal;
+using map_bytes::set_u32;
+using map_bytes::set_u64;
+using map_bytes::tag;
+using map_bytes::u32_at;
+using map_bytes::u64_at;
 
 /// Folders made by test_dir(), removed when the test program exits normally.
 inline std::vector<std::string>& made_dirs() {
@@ -96,19 +104,6 @@ inline Map make_map(std::size_t frames, std::size_t points_per_frame, unsigned s
 
 // ---- the layout, read independently of io/ (maps/README.md) ----
 
-inline std::uint32_t u32_at(const Bytes& b, std::size_t at) {
-  return static_cast<std::uint32_t>(b[at]) | static_cast<std::uint32_t>(b[at + 1]) << 8 |
-         static_cast<std::uint32_t>(b[at + 2]) << 16 | static_cast<std::uint32_t>(b[at + 3]) << 24;
-}
-inline std::uint64_t u64_at(const Bytes& b, std::size_t at) {
-  return static_cast<std::uint64_t>(u32_at(b, at)) | static_cast<std::uint64_t>(u32_at(b, at + 4)) << 32;
-}
-inline void set_u32(Bytes& b, std::size_t at, std::uint32_t v) {
-  for (int k = 0; k < 4; ++k) b[at + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(v >> (8 * k));
-}
-inline void set_u64(Bytes& b, std::size_t at, std::uint64_t v) {
-  for (int k = 0; k < 8; ++k) b[at + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(v >> (8 * k));
-}
 inline void set_f64(Bytes& b, std::size_t at, double v) {
   std::uint64_t bits;
   std::memcpy(&bits, &v, sizeof bits);
@@ -124,15 +119,6 @@ inline float f32_at(const Bytes& b, std::size_t at) {
   float v;
   std::memcpy(&v, &bits, sizeof v);
   return v;
-}
-inline std::uint32_t crc(const Bytes& b, std::size_t from, std::size_t to) {
-  return static_cast<std::uint32_t>(::crc32(0, b.data() + from, static_cast<uInt>(to - from)));
-}
-inline std::uint32_t tag(const char* s) {
-  return static_cast<std::uint32_t>(static_cast<unsigned char>(s[0])) |
-         static_cast<std::uint32_t>(static_cast<unsigned char>(s[1])) << 8 |
-         static_cast<std::uint32_t>(static_cast<unsigned char>(s[2])) << 16 |
-         static_cast<std::uint32_t>(static_cast<unsigned char>(s[3])) << 24;
 }
 
 struct FrameAt {
@@ -181,19 +167,6 @@ inline Layout layout(const Bytes& b) {
   return l;
 }
 
-/// Recomputes every frame, section and file checksum and END's byte count, so that a
-/// deliberate change of the contents reaches the plausibility checks.
-inline void reseal(Bytes& b) {
-  const Layout l = layout(b);
-  for (const FrameAt& f : l.frames) set_u32(b, f.body + f.body_bytes, crc(b, f.start, f.body + f.body_bytes));
-  for (const SectionAt& s : l.sections) {
-    if (s.tag == tag("END ")) {
-      set_u64(b, s.payload, s.start);
-      set_u32(b, s.payload + 8, crc(b, 0, s.start));
-    }
-    set_u32(b, s.crc(), crc(b, s.start, s.crc()));
-  }
-}
 
 /// Inserts a section (tag, flags, payload) before the section at `before`, sealed.
 inline Bytes insert_section(const Bytes& b, std::size_t before, const char* name, std::uint32_t flags,

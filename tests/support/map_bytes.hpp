@@ -1,16 +1,15 @@
 #pragma once
-// Fuzzer-side help for fuzz_map: recompute the checksums of a (mutated) map file so that
-// mutations reach the decoder's plausibility checks instead of stopping at the first
-// CRC. The layout is walked leniently (maps/README.md): sections by their length, frame
-// records by theirs, stopping wherever a length runs past the end. io/ is not used, so
-// a mistake here cannot hide one there.
+// A map file's bytes read independently of io/ (maps/README.md), for the map tests and
+// the map fuzzer: little-endian fields, CRC-32, section tags, and reseal(), which
+// recomputes the checksums after bytes were changed on purpose. io/ is not used, so a
+// mistake in the decoder cannot hide behind the same mistake here.
 #include <zlib.h>
 
 #include <cstdint>
 #include <cstring>
 #include <vector>
 
-namespace umbra::fuzz {
+namespace umbra::map_bytes {
 
 using Bytes = std::vector<std::uint8_t>;
 
@@ -27,10 +26,12 @@ inline void set_u32(Bytes& b, std::size_t at, std::uint32_t v) {
 inline void set_u64(Bytes& b, std::size_t at, std::uint64_t v) {
   for (std::size_t k = 0; k < 8; ++k) b[at + k] = static_cast<std::uint8_t>(v >> (8 * k));
 }
-inline std::uint32_t crc_of(const Bytes& b, std::size_t from, std::size_t to) {
+/// zlib's CRC-32 of [from, to).
+inline std::uint32_t crc(const Bytes& b, std::size_t from, std::size_t to) {
   return static_cast<std::uint32_t>(::crc32(0, b.data() + from, static_cast<uInt>(to - from)));
 }
-inline std::uint32_t tag(const char (&s)[5]) {
+/// A section tag ("HEAD", "END ", ...) as the u32 the file stores.
+inline std::uint32_t tag(const char* s) {
   std::uint32_t t = 0;
   for (std::size_t k = 0; k < 4; ++k) t |= static_cast<std::uint32_t>(static_cast<unsigned char>(s[k])) << (8 * k);
   return t;
@@ -42,13 +43,15 @@ inline void reseal_frames(Bytes& b, std::size_t from, std::size_t to) {
     const std::uint64_t body = u32_at(b, at);
     if (body > to - at - 8) return;
     const std::size_t crc_at = at + 4 + static_cast<std::size_t>(body);
-    set_u32(b, crc_at, crc_of(b, at, crc_at));
+    set_u32(b, crc_at, crc(b, at, crc_at));
     at = crc_at + 4;
   }
 }
 
 /// Rewrites every frame, section and whole-file checksum (and END's byte count) that the
-/// layout lets it find. Leaves the bytes alone where there is no magic line.
+/// layout lets it find, walking leniently: sections and frame records by their lengths,
+/// stopping wherever a length runs past the end. Leaves the bytes alone where there is
+/// no magic line.
 inline void reseal(Bytes& b) {
   const void* nl = b.empty() ? nullptr : std::memchr(b.data(), '\n', b.size() < 32 ? b.size() : 32);
   if (!nl) return;
@@ -62,11 +65,11 @@ inline void reseal(Bytes& b) {
     if (t == tag("FRMS")) reseal_frames(b, payload, crc_at);
     if (t == tag("END ") && length >= 12) {
       set_u64(b, payload, at);
-      set_u32(b, payload + 8, crc_of(b, 0, at));
+      set_u32(b, payload + 8, crc(b, 0, at));
     }
-    set_u32(b, crc_at, crc_of(b, at, crc_at));
+    set_u32(b, crc_at, crc(b, at, crc_at));
     at = crc_at + 4;
   }
 }
 
-}  // namespace umbra::fuzz
+}  // namespace umbra::map_bytes
