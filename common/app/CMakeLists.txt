@@ -1,1 +1,1 @@
-umbra_add_stage(app SOURCES options.cpp run_main.cpp progress.cpp text_format.cpp DEPS umbra_io umbra_config)
+umbra_add_stage(app SOURCES options.cpp run_main.cpp progress.cpp subcommands.cpp text_format.cpp DEPS umbra_io umbra_config)
