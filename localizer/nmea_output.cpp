@@ -1,12 +1,10 @@
 #include "localizer/nmea_output.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
+#include <cstdio>
 
 #include "geo/nmea.hpp"
-#include "io/error.hpp"
 
 namespace umbra::localizer {
 
@@ -56,38 +54,6 @@ std::string format_gga(const GgaFix& f) {
     body += ",,,,0,00,,,M,,M,,";
   }
   return "$" + body + "*" + nmea_checksum(body);
-}
-
-NmeaWriter::NmeaWriter(const std::string& path, bool line_buffered) : path_(path), line_buffered_(line_buffered) {
-  if (path == "-") {
-    file_ = stdout;
-    line_buffered_ = true;
-  } else {
-    file_ = std::fopen(path.c_str(), "w");
-    owns_ = true;
-    if (!file_) throw FileError(path, 0, "", std::string("cannot open for writing: ") + std::strerror(errno));
-  }
-}
-
-NmeaWriter::~NmeaWriter() {
-  try {
-    close();
-  } catch (...) {
-  }
-}
-
-void NmeaWriter::write(const GgaFix& fix) {
-  const std::string line = format_gga(fix) + "\r\n";
-  if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || (line_buffered_ && std::fflush(file_) != 0))
-    throw FileError(path_, 0, "", std::string("write failed: ") + std::strerror(errno));
-}
-
-void NmeaWriter::close() {
-  if (!file_) return;
-  std::FILE* f = file_;
-  file_ = nullptr;
-  const bool ok = owns_ ? std::fclose(f) == 0 : std::fflush(f) == 0;
-  if (!ok) throw FileError(path_, 0, "", std::string("write failed: ") + std::strerror(errno));
 }
 
 }  // namespace umbra::localizer

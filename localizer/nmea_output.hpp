@@ -7,10 +7,10 @@
 // in metres (sqrt(sigma_x^2 + sigma_y^2)), clamped to [0.1, 99.9]: equipment that
 // scales HDOP by a UERE of 1 m reads it as the accuracy. Altitude: the map origin's,
 // with a geoid separation of 0. Time: the log timestamp modulo one day, as UTC.
-#include <cstdio>
 #include <string>
 
 #include "core/geodetic.hpp"
+#include "io/text_output.hpp"
 #include "localization/localizer.hpp"
 
 namespace umbra::localizer {
@@ -31,18 +31,13 @@ std::string format_gga(const GgaFix& fix);
 /// Row-at-a-time GGA writer; "-" = stdout. Throws FileError naming the path.
 class NmeaWriter {
  public:
-  NmeaWriter(const std::string& path, bool line_buffered);
-  ~NmeaWriter();
-  NmeaWriter(const NmeaWriter&) = delete;
-  NmeaWriter& operator=(const NmeaWriter&) = delete;
-  void write(const GgaFix& fix);
-  void close();
+  /// Standard output is always line-buffered: a receiver's stream.
+  NmeaWriter(const std::string& path, bool line_buffered) : out_(path, line_buffered || path == "-") {}
+  void write(const GgaFix& fix) { out_.write(format_gga(fix) + "\r\n"); }
+  void close() { out_.close(); }
 
  private:
-  std::string path_;
-  std::FILE* file_ = nullptr;
-  bool owns_ = false;
-  bool line_buffered_ = false;
+  io::TextOutput out_;
 };
 
 }  // namespace umbra::localizer

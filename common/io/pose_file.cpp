@@ -1,8 +1,6 @@
 #include "io/pose_file.hpp"
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string_view>
@@ -153,30 +151,6 @@ bool next_content(LineReader& lines, std::string_view* line, bool allow_comments
 
 // --- writing ---
 
-std::FILE* open_output(const std::string& path, bool* owns) {
-  if (path == "-") {
-    *owns = false;
-    return stdout;
-  }
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw FileError(path, 0, "", std::string("cannot open for writing: ") + std::strerror(errno));
-  *owns = true;
-  return f;
-}
-
-void put(std::FILE* f, const std::string& path, const std::string& text, bool flush) {
-  if (std::fwrite(text.data(), 1, text.size(), f) != text.size() || (flush && std::fflush(f) != 0))
-    throw FileError(path, 0, "", std::string("write failed: ") + std::strerror(errno));
-}
-
-void close_output(std::FILE** f, bool owns, const std::string& path) {
-  if (!*f) return;
-  std::FILE* file = *f;
-  *f = nullptr;
-  const int rc = owns ? std::fclose(file) : std::fflush(file);
-  if (rc != 0) throw FileError(path, 0, "", std::string("write failed on close: ") + std::strerror(errno));
-}
-
 void require_text_column(const std::string& s, const char* what) {
   if (s.find_first_of(",\r\n") != std::string::npos)
     throw std::invalid_argument(std::string("pose CSV: ") + what + " must not contain ',' or a line break: '" + s +
@@ -238,7 +212,7 @@ void write_tum(const std::string& path, const Trajectory& trajectory) {
 }
 
 PoseCsvWriter::PoseCsvWriter(const std::string& path, const std::vector<std::string>& extra_columns, bool line_buffered)
-    : path_(path == "-" ? "<stdout>" : path), line_buffered_(line_buffered), extra_count_(extra_columns.size()) {
+    : extra_count_(extra_columns.size()) {
   std::string header = "timestamp,x,y,heading,latitude,longitude";
   for (const std::string& c : extra_columns) {
     if (c.empty()) throw std::invalid_argument("pose CSV: an extra column has no name");
@@ -246,20 +220,12 @@ PoseCsvWriter::PoseCsvWriter(const std::string& path, const std::vector<std::str
     header += ',' + c;
   }
   header += '\n';
-  file_ = open_output(path, &owns_);
-  put(file_, path_, header, line_buffered_);
-}
-
-PoseCsvWriter::~PoseCsvWriter() {
-  try {
-    close();
-  } catch (const FileError&) {  // destructors must not throw; close() reports
-  }
+  out_ = std::make_unique<TextOutput>(path, line_buffered);
+  out_->write(header);
 }
 
 // timestamps %.6f, x/y %.4f, heading %.6f, latitude/longitude %.9f ("nan" unknown)
 void PoseCsvWriter::write(const PoseRow& row) {
-  if (!file_) throw FileError(path_, 0, "", "write after close");
   require_finite_pose(row.timestamp_s, row.pose);
   if (row.extra.size() != extra_count_)
     throw std::invalid_argument("pose CSV: expected " + std::to_string(extra_count_) + " extra values, got " +
@@ -276,26 +242,15 @@ void PoseCsvWriter::write(const PoseRow& row) {
     line += ',' + e;
   }
   line += '\n';
-  put(file_, path_, line, line_buffered_);
+  out_->write(line);
 }
 
-void PoseCsvWriter::close() { close_output(&file_, owns_, path_); }
+void PoseCsvWriter::close() { out_->close(); }
 
-TumWriter::TumWriter(const std::string& path, bool line_buffered)
-    : path_(path == "-" ? "<stdout>" : path), line_buffered_(line_buffered) {
-  file_ = open_output(path, &owns_);
-}
-
-TumWriter::~TumWriter() {
-  try {
-    close();
-  } catch (const FileError&) {
-  }
-}
+TumWriter::TumWriter(const std::string& path, bool line_buffered) : out_(path, line_buffered) {}
 
 // timestamp x y z qx qy qz qw with z = 0, qx = qy = 0, qz = sin(h/2), qw = cos(h/2).
 void TumWriter::write(const TimedPose& p) {
-  if (!file_) throw FileError(path_, 0, "", "write after close");
   require_finite_pose(p.timestamp_s, p.pose);
   std::string line;
   detail::append_fixed(&line, p.timestamp_s, 6), line += ' ';
@@ -303,10 +258,10 @@ void TumWriter::write(const TimedPose& p) {
   detail::append_fixed(&line, p.pose.y, 4), line += " 0 0 0 ";
   detail::append_fixed(&line, std::sin(p.pose.heading / 2.0), 9), line += ' ';
   detail::append_fixed(&line, std::cos(p.pose.heading / 2.0), 9), line += '\n';
-  put(file_, path_, line, line_buffered_);
+  out_.write(line);
 }
 
-void TumWriter::close() { close_output(&file_, owns_, path_); }
+void TumWriter::close() { out_.close(); }
 
 // One line "latitude longitude altitude"; '#' comments and blank lines allowed.
 geo::GeodeticPoint read_origin(const std::string& path) {

@@ -11,6 +11,7 @@
 
 #include "core/timed_pose.hpp"
 #include "geo/local_frame.hpp"
+#include "io/text_output.hpp"
 
 namespace umbra::io {
 
@@ -38,40 +39,29 @@ void write_pose_csv(const std::string& path, const PoseTable& table);
 void write_tum(const std::string& path, const Trajectory& trajectory);
 
 /// Row-at-a-time CSV writer; "-" = stdout. Each row is flushed when line_buffered.
+/// Destruction closes; errors there are swallowed (call close() to see them).
 class PoseCsvWriter {
  public:
   PoseCsvWriter(const std::string& path, const std::vector<std::string>& extra_columns, bool line_buffered = false);
-  ~PoseCsvWriter();  ///< closes; errors are swallowed (call close() to see them)
-  PoseCsvWriter(const PoseCsvWriter&) = delete;
-  PoseCsvWriter& operator=(const PoseCsvWriter&) = delete;
   /// Throws std::invalid_argument for a non-finite timestamp/x/y/heading or a wrong
   /// number of extra values, FileError when the write fails.
   void write(const PoseRow& row);
   void close();
 
  private:
-  std::string path_;
-  std::FILE* file_ = nullptr;
-  bool owns_ = false;
-  bool line_buffered_ = false;
+  std::unique_ptr<TextOutput> out_;  ///< opened once the header is known to be valid
   std::size_t extra_count_ = 0;
 };
 
-/// Row-at-a-time TUM writer.
+/// Row-at-a-time TUM writer; closes on destruction like PoseCsvWriter.
 class TumWriter {
  public:
   explicit TumWriter(const std::string& path, bool line_buffered = false);
-  ~TumWriter();  ///< closes; errors are swallowed (call close() to see them)
-  TumWriter(const TumWriter&) = delete;
-  TumWriter& operator=(const TumWriter&) = delete;
   void write(const TimedPose& pose);
   void close();
 
  private:
-  std::string path_;
-  std::FILE* file_ = nullptr;
-  bool owns_ = false;
-  bool line_buffered_ = false;
+  TextOutput out_;
 };
 
 geo::GeodeticPoint read_origin(const std::string& path);
