@@ -89,27 +89,23 @@ void NormalEquations::add_prior(std::size_t k, const std::vector<Pose2>& poses, 
   const PosePrior& c = graph_.priors[k];
   const PriorLinearization lin = linearize(c, poses[static_cast<std::size_t>(c.node)]);
   const auto lower = prior_chol_[k].matrixL();
-  const Eigen::Vector3d e = lower.solve(lin.residual);
-  const Eigen::Matrix3d a = lower.solve(lin.jacobian);
-  const double d = e.norm();
-  const double w = robust_weight(c.kernel, d);
-  add_cost(c.kernel, d, cost);
-  const int b = block(c.node);
-  if (b < 0) return;
-  matrix_.add_diagonal(b, w * a.transpose() * a);
-  rhs_.segment<3>(3 * b) -= w * a.transpose() * e;
+  add_unary<3>(c.node, c.kernel, lower.solve(lin.residual), lower.solve(lin.jacobian), cost);
 }
 
 void NormalEquations::add_position(std::size_t k, const std::vector<Pose2>& poses, CostSummary* cost) {
   const PositionConstraint& c = graph_.positions[k];
   const PositionLinearization lin = linearize(c, poses[static_cast<std::size_t>(c.node)]);
   const auto lower = position_chol_[k].matrixL();
-  const Eigen::Vector2d e = lower.solve(lin.residual);
-  const Eigen::Matrix<double, 2, 3> a = lower.solve(lin.jacobian);
+  add_unary<2>(c.node, c.kernel, lower.solve(lin.residual), lower.solve(lin.jacobian), cost);
+}
+
+template <int N>
+void NormalEquations::add_unary(int node, const RobustKernel& kernel, const Eigen::Matrix<double, N, 1>& e,
+                                const Eigen::Matrix<double, N, 3>& a, CostSummary* cost) {
   const double d = e.norm();
-  const double w = robust_weight(c.kernel, d);
-  add_cost(c.kernel, d, cost);
-  const int b = block(c.node);
+  const double w = robust_weight(kernel, d);
+  add_cost(kernel, d, cost);
+  const int b = block(node);
   if (b < 0) return;
   matrix_.add_diagonal(b, w * a.transpose() * a);
   rhs_.segment<3>(3 * b) -= w * a.transpose() * e;

@@ -47,6 +47,10 @@ class NormalEquations {
   void add_relative(std::size_t k, const std::vector<Pose2>& poses, CostSummary* cost);
   void add_prior(std::size_t k, const std::vector<Pose2>& poses, CostSummary* cost);
   void add_position(std::size_t k, const std::vector<Pose2>& poses, CostSummary* cost);
+  /// A constraint on one node with whitened residual e and Jacobian a (N rows).
+  template <int N>
+  void add_unary(int node, const RobustKernel& kernel, const Eigen::Matrix<double, N, 1>& e,
+                 const Eigen::Matrix<double, N, 3>& a, CostSummary* cost);
 
   const PoseGraph& graph_;
   std::vector<int> block_of_node_;
