@@ -15,6 +15,7 @@
 namespace umbra::io {
 namespace {
 
+using test::read_all;
 using test::test_dir;
 using test::write_gzip;
 using test::write_text;
@@ -37,15 +38,6 @@ std::string odom_line(double t) {
   return "ODOM 0 0 0 0 0 0 " + std::to_string(t) + " robot " + std::to_string(t) + "\n";
 }
 
-std::vector<CarmenMessage> read_all(const std::string& path, CarmenReadOptions o = {},
-                                    CarmenReadStats* stats = nullptr) {
-  CarmenReader r(path, o);
-  std::vector<CarmenMessage> out;
-  CarmenMessage m;
-  while (r.next(&m)) out.push_back(m);
-  if (stats) *stats = r.stats();
-  return out;
-}
 
 /// The ParseError's message for a log holding one line.
 std::string error_of(const std::string& dir, const std::string& line) {

@@ -54,15 +54,11 @@ GpsFix make_fix(double t, double lat, double lon) {
   return f;
 }
 
+/// The log read back with no range limit (the writer must keep any range).
 std::vector<CarmenMessage> read_all(const std::string& path, CarmenReadStats* stats = nullptr) {
   CarmenReadOptions o;
   o.max_range_limit_m = std::numeric_limits<double>::infinity();
-  CarmenReader r(path, o);
-  std::vector<CarmenMessage> out;
-  CarmenMessage m;
-  while (r.next(&m)) out.push_back(m);
-  if (stats) *stats = r.stats();
-  return out;
+  return test::read_all(path, o, stats);
 }
 
 void expect_pose_near(const Pose2& a, const Pose2& b, double tol) {

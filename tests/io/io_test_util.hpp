@@ -1,5 +1,6 @@
 #pragma once
-// Temporary files for the io tests: one folder per test under ::testing::TempDir().
+// Temporary files for the io tests (one folder per test under ::testing::TempDir()) and
+// reading a whole CARMEN log back.
 #include <gtest/gtest.h>
 #include <unistd.h>
 #include <zlib.h>
@@ -8,6 +9,9 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include "io/carmen_reader.hpp"
 
 namespace umbra::io::test {
 
@@ -54,5 +58,16 @@ inline std::string read_gzip(const std::string& path) {
 inline std::string datasets() { return UMBRA_DATASETS; }
 
 inline bool exists(const std::string& path) { return std::filesystem::exists(path); }
+
+/// Every message of a log, in order; the reader's counts into *stats when given.
+inline std::vector<CarmenMessage> read_all(const std::string& path, const CarmenReadOptions& options = {},
+                                           CarmenReadStats* stats = nullptr) {
+  CarmenReader r(path, options);
+  std::vector<CarmenMessage> out;
+  CarmenMessage m;
+  while (r.next(&m)) out.push_back(m);
+  if (stats) *stats = r.stats();
+  return out;
+}
 
 }  // namespace umbra::io::test

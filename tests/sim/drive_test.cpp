@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "sim/drive.hpp"
+#include "sim/sim_test_util.hpp"
 
 namespace umbra::sim {
 namespace {
@@ -35,12 +36,7 @@ DriveScenario scenario() {
   return s;
 }
 
-std::uint64_t bits(double v) {
-  std::uint64_t b = 0;
-  std::memcpy(&b, &v, sizeof b);
-  return b;
-}
-
+using test::bits;
 bool identical(const SimulatedDrive& a, const SimulatedDrive& b) {
   if (a.drive.scans.size() != b.drive.scans.size() || a.drive.gps.size() != b.drive.gps.size()) return false;
   for (std::size_t i = 0; i < a.drive.scans.size(); ++i) {

@@ -8,16 +8,12 @@
 
 #include "sim/drive.hpp"
 #include "sim/gps_model.hpp"
+#include "sim/sim_test_util.hpp"
 
 namespace umbra::sim {
 namespace {
 
-std::uint64_t bits(double v) {
-  std::uint64_t b = 0;
-  std::memcpy(&b, &v, sizeof b);
-  return b;
-}
-
+using test::bits;
 GpsFixPlace place(std::size_t index, double s_m, double t_s) {
   GpsFixPlace p;
   p.index = index;

@@ -6,16 +6,12 @@
 #include <cstring>
 
 #include "sim/gps_model.hpp"
+#include "sim/sim_test_util.hpp"
 
 namespace umbra::sim {
 namespace {
 
-std::uint64_t bits(double v) {
-  std::uint64_t b = 0;
-  std::memcpy(&b, &v, sizeof b);
-  return b;
-}
-
+using test::bits;
 TEST(GpsWindows, EntryAndExit) {
   const GpsWindows both{15.0, 15.0};
   EXPECT_TRUE(gps_window_open(0.0, 500.0, both));

@@ -4,15 +4,12 @@
 #include <cmath>
 
 #include "sim/laser_model.hpp"
+#include "sim/sim_test_util.hpp"
 
 namespace umbra::sim {
 namespace {
 
-World box_world() {
-  World w;
-  w.polygons.push_back({{{-5.0, -3.0}, {5.0, -3.0}, {5.0, 3.0}, {-5.0, 3.0}}, true});
-  return w;
-}
+using test::box_world;
 
 // Range from the centre of the 10 x 6 room along a map-frame angle.
 double box_range(double a) {

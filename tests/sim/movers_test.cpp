@@ -10,6 +10,7 @@
 #include "sim/laser_model.hpp"
 #include "sim/movers.hpp"
 #include "sim/raycast.hpp"
+#include "sim/sim_test_util.hpp"
 
 namespace umbra::sim {
 namespace {
@@ -159,12 +160,7 @@ TEST(Movers, ScansSeeThePedestrianExactlyWhenItIsThere) {
   EXPECT_EQ(laser.cast_at(pose.translation(), 0.0, 15.0).surface, RayHit::Surface::kSegment);
 }
 
-std::uint64_t bits(double v) {
-  std::uint64_t b = 0;
-  std::memcpy(&b, &v, sizeof b);
-  return b;
-}
-
+using test::bits;
 // A street with walls, trunks and a bush; the vehicle drives east at 4 m/s.
 World street(bool with_movers) {
   World w;

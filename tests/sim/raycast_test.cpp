@@ -6,16 +6,12 @@
 
 #include "core/angles.hpp"
 #include "sim/raycast.hpp"
+#include "sim/sim_test_util.hpp"
 
 namespace umbra::sim {
 namespace {
 
-// A 10 x 6 m room centred on the origin.
-World box_world() {
-  World w;
-  w.polygons.push_back({{{-5.0, -3.0}, {5.0, -3.0}, {5.0, 3.0}, {-5.0, 3.0}}, true});
-  return w;
-}
+using test::box_world;
 
 TEST(Raycast, BoxRangesAlongTheAxesAndDiagonals) {
   const Raycaster rc(box_world());

@@ -14,6 +14,7 @@
 #include "sim/drive.hpp"
 #include "sim/movers.hpp"
 #include "sim/raycast.hpp"
+#include "sim/sim_test_util.hpp"
 
 namespace umbra::sim {
 namespace {
@@ -37,12 +38,7 @@ const Simulated& world(const std::string& name) {
   return it->second;
 }
 
-std::uint64_t bits(double v) {
-  std::uint64_t b = 0;
-  std::memcpy(&b, &v, sizeof b);
-  return b;
-}
-
+using test::bits;
 /// The ground-truth pose at a GPS fix's time (scans and fixes share t = 0).
 const Pose2& truth_at(const SimulatedDrive& d, double timestamp_s) {
   std::size_t best = 0;
