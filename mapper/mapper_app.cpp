@@ -170,11 +170,12 @@ int run(int argc, char** argv) {
     result = std::make_unique<mapping::MappingResult>(
         mapping::build_map(drive.frames, drive.gps, config.mapping, progress_bars(&bars, !a.quiet)));
     if (!result->ok) throw std::runtime_error(result->message);
-    map = assemble_map(drive.frames, {result->poses, result->covariances}, drive.has_origin, drive.origin,
+    const std::vector<mapping::KeyFrame> map_frames = mapping::select_frames(drive.frames, *result);
+    map = assemble_map(map_frames, {result->poses, result->covariances}, drive.has_origin, drive.origin,
                        drive.mounting, provenance(a, params, "optimised: Lu-Milios over ICP and GPS constraints"));
     dead_reckoning = result->initial_poses;
     map.self_check = mapping::self_check(
-        map, mapping::gps_residuals(drive.frames, result->poses, drive.gps, config.mapping.gps), config.self_check);
+        map, mapping::gps_residuals(map_frames, result->poses, drive.gps, config.mapping.gps), config.self_check);
   }
 
   io::write_map(a.out, map);

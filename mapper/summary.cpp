@@ -55,6 +55,9 @@ std::string format_summary(const CollectedDrive& d, const mapping::MappingResult
   s += format("  gps        %llu fixes, %llu accepted%s\n", ull(d.fixes), ull(d.fixes_accepted),
            d.has_origin ? "" : "  -> no usable GPS: the map is in the odometry frame, first pose fixed");
   if (!r) return s + format_self_check(check, check_config);
+  s += format("  budget     %zu of %zu frames kept as map frames; %zu only revisited a map frame's place (%zu of them "
+              "left no link: their places had their share of visits)\n",
+              r->map_frames.size(), d.frames.size(), r->revisits, r->ghosts);
   s += format("  network    sequential %zu/%zu, loops %zu/%zu, dense %zu/%zu (kept/tried); %zu registration constraints "
            "dropped as outliers after the solve\n",
            r->sequential.kept, r->sequential.tried, r->loops.kept, r->loops.tried, r->dense.kept, r->dense.tried,
@@ -88,8 +91,10 @@ std::string format_summary(const CollectedDrive& d, const mapping::MappingResult
                   g.implied_heading_rad * 57.29577951308232, g.implied_heading_sigma_rad * 57.29577951308232,
                   g.implied_shift_m);
   }
-  s += format("  optimiser  %d Lu-Milios rounds (%s), %zu incremental solves while closing loops\n", f.rounds,
-           f.converged ? "converged" : "NOT converged", r->incremental_solves);
+  s += format("  optimiser  %d Lu-Milios rounds (%s), %zu incremental solves while closing loops (%.2f s) and %zu of the "
+              "last frames only (%.2f s)\n",
+              f.rounds, f.converged ? "converged" : "NOT converged", r->incremental_solves, r->incremental_solve_s,
+              r->local_solves, r->local_solve_s);
   for (std::size_t k = 0; k < f.round_stats.size(); ++k) {
     const auto& rs = f.round_stats[k];
     s += format("    round %zu  chi2 %.6g -> %.6g   largest update %.3g m, %.3g deg   %.3f s\n", k + 1, rs.chi2_before,

@@ -183,6 +183,8 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
         "rotation sigma of a long link ...");
   p.add(k + "sequential.long_sigma_rotation_deg_per_m", &c.sequential.long_sigma_rotation_deg_per_m, {0.0, 10.0},
         "deg/m", "... growing with the path");
+  p.add(k + "sequential.light_revisits", &c.sequential.light_revisits,
+        "after a frame that left no link (a ghost), register with the previous frame only");
   p.add(k + "sequential.min_inlier_ratio", &c.sequential.min_inlier_ratio, {0.0, 1.0}, "",
         "sequential matches explaining less of the scan are not used");
   auto& l = c.loops;
@@ -205,6 +207,14 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
   p.add(k + "loops.min_inlier_ratio", &l.min_inlier_ratio, {0.0, 1.0}, "", "a loop match must explain this share of the scan");
   p.add(k + "loops.reoptimise_correction_m", &l.reoptimise_correction_m, {0.0, 100.0}, "m",
         "re-optimise the network when a closure corrects a frame by more than this");
+  p.add(k + "loops.local_solve_frames", &l.local_solve_frames, {0, 100000000}, "frames",
+        "... solving the last this many frames, the others held (0: the whole network)");
+  p.add(k + "loops.global_solve_spacing_m", &l.global_solve_spacing_m, {0.0, 1e9}, "m",
+        "closures onto map frames no pass revisited solve the whole network, at most once per this travel ...");
+  p.add(k + "loops.global_solve_spacing_per_frame_m", &l.global_solve_spacing_per_frame_m, {0.0, 1e6}, "m/frame",
+        "... or once per this travel per frame in the network (constant solve cost per metre)");
+  p.add(k + "loops.snap_to_closures", &l.snap_to_closures,
+        "a frame with a small closure takes the pose the closure gives it");
   p.add(k + "loops.correlative_above_sigma_m", &l.correlative_above_sigma_m, {0.0, 1000.0}, "m",
         "above this prediction sigma a correlative search seeds the loop match");
   p.add(k + "loops.refine_sigma_translation_m", &l.refine_sigma_translation_m, {0.001, 100.0}, "m",
@@ -218,6 +228,12 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
         "pending closures older than this are dropped");
   p.add(k + "loops.group_tolerance_m", &l.group_tolerance_m, {0.0, 100.0}, "m", "corrections agree within this ...");
   p.add(k + "loops.group_tolerance_deg", &l.group_tolerance_deg, {0.0, 180.0}, "deg", "... and this");
+  auto& b = c.budget;
+  p.add(k + "budget.enabled", &b.enabled, "a frame that only revisits a map frame's place is no map frame itself");
+  p.add(k + "budget.radius_m", &b.radius_m, {0.0, 100.0}, "m", "a loop closure this close to a map frame ...");
+  p.add(k + "budget.heading_deg", &b.heading_deg, {0.0, 180.0}, "deg", "... and this close in heading is a revisit");
+  p.add(k + "budget.visits_per_frame", &b.visits_per_frame, {0, 1000000}, "passes",
+        "revisits of map frames that had this many already leave no link in the network");
   auto& d = c.dense;
   p.add(k + "dense.enabled", &d.enabled, "register every remaining overlapping pair before the final solve");
   p.add(k + "dense.passes", &d.passes, {0, 20}, "count", "register, solve and repeat from the better poses");

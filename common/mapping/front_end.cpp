@@ -88,12 +88,14 @@ void FrontEnd::observe_spread(const Pose2& odometry, const Pose2& registered, co
   stats_.odometry_inflation = std::clamp(f, 1.0, config_.max_odometry_inflation);
 }
 
-double FrontEnd::add_frame(int k, bool add_odometry, Network* network) {
+double FrontEnd::add_frame(int k, bool add_odometry, Network* network, bool revisiting) {
   const KeyFrame& fk = network->frame(k);
   const filter::MotionNoiseConfig noise = inflated_noise();
   bool have_previous = false;
   Pose2 previous_step;
-  for (int j = k - 1; j >= std::max(0, k - config_.neighbours); --j) {
+  revisiting = revisiting && config_.light_revisits;
+  const int neighbours = revisiting ? 1 : config_.neighbours;
+  for (int j = k - 1; j >= std::max(0, k - neighbours); --j) {
     const KeyFrame& fj = network->frame(j);
     const registration::IcpPrior prior = odometry_prior(fj.odometry, fk.odometry, noise);
     ++stats_.sequential.tried;
@@ -120,7 +122,7 @@ double FrontEnd::add_frame(int k, bool add_odometry, Network* network) {
   network->pose(k) = network->pose(k - 1) * step;
   const double length = std::hypot(step.x, step.y);
   network->set_travel(k, network->travel(k - 1) + length);
-  add_long_links(k, network);
+  if (!revisiting) add_long_links(k, network);
   return length;
 }
 

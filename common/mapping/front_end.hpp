@@ -47,6 +47,10 @@ struct SequentialConfig {
   double fallback_min_window_deg = 5.0;
   double fallback_refine_sigma_translation_m = 0.2;
   double fallback_refine_sigma_rotation_deg = 1.5;
+  /// After a ghost (a frame over a saturated place, frame_budget.hpp), register with the
+  /// previous frame only: the map's closures anchor the chain, and links to older ghosts
+  /// would leave the network anyway.
+  bool light_revisits = true;
 };
 
 struct FrontEndStats {
@@ -66,8 +70,9 @@ class FrontEnd {
 
   /// Registers frame k (k >= 1) with its predecessors, adds the links and the odometry
   /// constraint to the network, and dead-reckons frame k's estimate from frame k-1.
-  /// Returns the length of the step.
-  double add_frame(int k, bool add_odometry, Network* network);
+  /// Returns the length of the step. `revisiting`: frame k-1 is a ghost, so the map
+  /// anchors the chain and the link to frame k-1 is the only one needed.
+  double add_frame(int k, bool add_odometry, Network* network, bool revisiting = false);
   const FrontEndStats& stats() const { return stats_; }
 
  private:

@@ -14,7 +14,10 @@ std::vector<int> find_candidates(const std::vector<Pose2>& poses, const std::vec
     double centre_distance;
   };
   std::vector<Scored> near;
-  for (int i = 0; i <= q.last_candidate && i < static_cast<int>(poses.size()); ++i) {
+  const int n = q.pool ? static_cast<int>(q.pool->size()) : static_cast<int>(poses.size());
+  for (int slot = 0; slot < n; ++slot) {
+    const int i = q.pool ? (*q.pool)[static_cast<std::size_t>(slot)] : slot;
+    if (i > q.last_candidate || i >= static_cast<int>(poses.size())) break;
     const Pose2& p = poses[static_cast<std::size_t>(i)];
     const double r = q.radius_of ? q.radius_of(i) : q.radius_m;
     if ((p.translation() - me.translation()).squaredNorm() > r * r) continue;

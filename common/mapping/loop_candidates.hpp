@@ -21,6 +21,9 @@ struct CandidateQuery {
   double centre_radius_m = 1e9;  ///< and scan centres within this
   int visit_gap = 5;             ///< candidates closer than this in index are one visit
   int max_candidates = 4;
+  /// When set, only these frames (ascending) are candidates: the map frames that hold
+  /// their place, not the frames of later passes that only revisited it.
+  const std::vector<int>* pool = nullptr;
 };
 
 /// Candidate frame indices, best (smallest scan-centre distance) first.

@@ -8,12 +8,12 @@
 
 namespace umbra::mapping {
 
-bool LoopCloser::close_loops(int k, Network* network) {
+LoopCloser::Correction LoopCloser::close_loops(int k, const std::vector<int>& pool, Network* network) {
   const auto& lc = loops_;
   CandidateQuery q;
   q.frame = k;
   q.last_candidate = k - lc.min_index_gap;
-  if (q.last_candidate < 0) return false;
+  if (q.last_candidate < 0) return Correction::kNone;
   // The drift between frames i and k grows with the path between them, but no more
   // than the travel since the last loop closure pulled the estimate together.
   auto drift_m = [&](int i) { return std::min(travel_since_closure_m_, network->travel(k) - network->travel(i)); };
@@ -21,8 +21,9 @@ bool LoopCloser::close_loops(int k, Network* network) {
   q.centre_radius_m = lc.max_centre_distance_m + lc.radius_per_m * travel_since_closure_m_;
   q.visit_gap = lc.visit_gap;
   q.max_candidates = lc.max_candidates;
+  q.pool = &pool;
   const std::vector<int> candidates = find_candidates(network->poses(), network->scan_centres(), q);
-  bool moved = false;
+  Correction moved = Correction::kNone;
   for (int i : candidates) {
     const double drift = drift_m(i);
     registration::IcpPrior prior;
@@ -54,13 +55,13 @@ bool LoopCloser::close_loops(int k, Network* network) {
     const double shift = translation_distance(implied, network->pose(k));
     if (shift <= lc.group_above_correction_m) {
       ++stats_.loops.kept;
-      if (shift > lc.reoptimise_correction_m) moved = true;
+      if (shift > lc.reoptimise_correction_m) moved = Correction::kSmall;
       continue;
     }
     network->remove_last();  // large: wait for confirmation
     pending_.push_back({link, correction});
   }
-  if (confirm_pending(k, network)) moved = true;
+  if (confirm_pending(k, network)) moved = Correction::kLarge;
   return moved;
 }
 
@@ -98,10 +99,12 @@ bool LoopCloser::confirm_pending(int k, Network* network) {
   return any;
 }
 
-void LoopCloser::dense_pass(Network* network, const std::function<void(std::size_t, std::size_t)>& progress) {
-  const int n = network->size();
-  for (int k = 0; k < n; ++k) {
-    if (progress) progress(static_cast<std::size_t>(k), static_cast<std::size_t>(n));
+void LoopCloser::dense_pass(const std::vector<int>& pool, Network* network,
+                            const std::function<void(std::size_t, std::size_t)>& progress) {
+  const std::size_t n = pool.size();
+  for (std::size_t slot = 0; slot < n; ++slot) {
+    const int k = pool[slot];
+    if (progress) progress(slot, n);
     CandidateQuery q;
     q.frame = k;
     q.last_candidate = k - loops_.min_index_gap;
@@ -110,6 +113,7 @@ void LoopCloser::dense_pass(Network* network, const std::function<void(std::size
     q.centre_radius_m = dense_.max_centre_distance_m;
     q.visit_gap = loops_.visit_gap;
     q.max_candidates = dense_.max_per_frame;
+    q.pool = &pool;
     for (int i : find_candidates(network->poses(), network->scan_centres(), q)) {
       if (network->linked(i, k)) continue;
       registration::IcpPrior prior;
@@ -122,7 +126,7 @@ void LoopCloser::dense_pass(Network* network, const std::function<void(std::size
         ++stats_.dense.kept;
     }
   }
-  if (progress) progress(static_cast<std::size_t>(n), static_cast<std::size_t>(n));
+  if (progress) progress(n, n);
 }
 
 }  // namespace umbra::mapping

@@ -38,7 +38,13 @@ struct LoopClosureConfig {
   double refine_sigma_translation_m = 0.2;  ///< ICP prediction sigma after the correlative search
   double refine_sigma_rotation_deg = 1.5;
   double min_inlier_ratio = 0.5;   ///< verification of a loop match
-  double reoptimise_correction_m = 0.2;   ///< re-optimise when a closure moves the frame more
+  double reoptimise_correction_m = 0.2;   ///< re-optimise when a closure moves the frame more ...
+  int local_solve_frames = 50;            ///< ... the last this many frames, the rest held (0: all),
+  double global_solve_spacing_m = 25.0;   ///< ... the whole network at most once per this travel ...
+  double global_solve_spacing_per_frame_m = 0.02;  ///< ... or this per frame in the network
+  /// A frame with a small closure takes the pose it gives (ghosts always do). Off: on the
+  /// real drives a single closure moved the newest frame more often wrongly than rightly.
+  bool snap_to_closures = false;
   /// A closure that would move the estimate by more than this is held until closures
   /// of other frames agree on the same correction (a single match can alias along a
   /// repetitive facade; several consecutive ones rarely alias the same way).
@@ -72,15 +78,20 @@ class LoopCloser {
              double icp_covariance_scale)
       : loops_(loops), dense_(dense), icp_(icp), covariance_scale_(icp_covariance_scale) {}
 
-  /// Closes loops from frame k; true when a closure moved the estimate enough that the
-  /// network should be solved again before the next frame.
-  bool close_loops(int k, Network* network);
+  /// How far the closures of a frame moved the estimate: kSmall, beyond
+  /// reoptimise_correction_m (the recent frames should follow the map), kLarge, a
+  /// confirmed group of large corrections (the whole network should be solved again).
+  enum class Correction { kNone, kSmall, kLarge };
+  /// Closes loops from frame k to the map frames in `pool` (ascending).
+  Correction close_loops(int k, const std::vector<int>& pool, Network* network);
   /// The drift since the last solve grows with the travel: call with each step, and
   /// reset() after a solve has pulled the estimate together.
   void travelled(double metres) { travel_since_closure_m_ += metres; }
   void reset() { travel_since_closure_m_ = 0.0; }
-  /// Registers every earlier frame overlapping each frame under the current estimate.
-  void dense_pass(Network* network, const std::function<void(std::size_t, std::size_t)>& progress);
+  /// Registers every earlier map frame overlapping each map frame of `pool` under the
+  /// current estimate.
+  void dense_pass(const std::vector<int>& pool, Network* network,
+                  const std::function<void(std::size_t, std::size_t)>& progress);
   const LoopStats& stats() const { return stats_; }
 
  private:

@@ -32,7 +32,8 @@ class Builder {
   /// kIncremental: while closing loops (few rounds, GPS seen so far); kRobust: the whole
   /// network with robust kernels; kFinal: inliers by least squares, with covariances.
   enum class Solve { kIncremental, kRobust, kFinal };
-  optimization::OptimizationResult solve(int node_limit, Solve mode);
+  /// Nodes below `first_free` are held where they are.
+  optimization::OptimizationResult solve(int node_limit, Solve mode, int first_free = 0);
   void report(const std::string& stage, std::size_t done, std::size_t total) const {
     if (progress_) progress_(stage, done, total);
   }
@@ -40,6 +41,7 @@ class Builder {
     result_.times.push_back({name, std::chrono::duration<double>(Clock::now() - start).count()});
   }
   void collect_stats();
+  void select_map_frames();
 
   MappingResult result_;  // before gps_, whose initialiser fills its outlier count
   Network network_;
@@ -51,6 +53,27 @@ class Builder {
   double registration_scale_ = 1.0;  // variance components (calibrate())
   double odometry_scale_ = 1.0;
   std::size_t gps_seen_ = 0;
+  std::vector<int> map_frames_;  // ascending: the frames that hold their place (frame_budget.hpp)
+  enum class Role { kMapFrame, kVisitor, kGhost };
+  struct Place {
+    Role role = Role::kMapFrame;
+    int visits = 0;              // passes of visitor frames that closed onto this map frame
+    int last_visit = -1;
+    std::vector<Link> closures;  // a ghost's closures, for when it rejoins the network
+  };
+  std::vector<Place> places_;
+  int visit_ = 0;  // runs of consecutive revisits so far
+  Role role(int k) const { return places_[static_cast<std::size_t>(k)].role; }
+  bool in_gps_window(double t_s, const std::vector<GpsWindow>& windows) const;
+  void place_frame(int k, const std::vector<Link>& closures, bool near_gps, std::size_t step_first);
+  void promote(int g);
+  LoopCloser::Correction close_loops(int k, bool snap, std::vector<Link>* closures);
+  bool register_frame(int k, bool near_gps);
+  bool follow_on_map(int k, bool near_gps, bool* resolve);
+  bool saturated(const std::vector<Link>& closures, bool near_gps) const;
+  int first_free(int k, const std::vector<Link>& closures);
+  double last_global_solve_m_ = -1e18;
+  bool is_ghost_link(const Link& l) const { return role(l.from) == Role::kGhost || role(l.to) == Role::kGhost; }
 };
 
 void Builder::initialise() {
@@ -71,13 +94,37 @@ void Builder::initialise() {
   result_.initial_poses = network_.poses();
 }
 
+// The loop closures of frame k among the links added since `first`.
+std::vector<Link> closures_of(const Network& network, int k, std::size_t first) {
+  std::vector<Link> out;
+  const auto& links = network.links();
+  for (std::size_t i = first; i < links.size(); ++i)
+    if (links[i].to == k && links[i].kind == NetworkEdge::Kind::kLoop) out.push_back(links[i]);
+  return out;
+}
+
+// Frames this far behind the newest one are never registered against again by the
+// front end (its predecessors and long links).
+int release_lag(const SequentialConfig& c) {
+  int lag = c.neighbours;
+  for (int g : c.long_gaps) lag = std::max(lag, g);
+  return lag + 1;
+}
+
 void Builder::build_network() {
   const int n = network_.size();
   const auto windows = split_windows(gps_, config_.gps.window_gap_s);
+  const int lag = release_lag(config_.sequential);
+  places_.assign(static_cast<std::size_t>(std::max(n, 1)), Place{});
+  places_.front().role = Role::kMapFrame;
+  map_frames_.assign(1, 0);
   for (int k = 1; k < n; ++k) {
     report("registration", static_cast<std::size_t>(k), static_cast<std::size_t>(n));
-    loops_.travelled(front_.add_frame(k, config_.odometry_constraints, &network_));
-    bool resolve = config_.loops.enabled && loops_.close_loops(k, &network_);
+    const bool near_gps = in_gps_window(network_.frame(k).timestamp_s, windows);
+    bool resolve = false;
+    if (role(k - 1) != Role::kGhost || !follow_on_map(k, near_gps, &resolve))
+      resolve = register_frame(k, near_gps) || resolve;
+    if (k - lag >= 0 && role(k - lag) != Role::kMapFrame) network_.release_reference(k - lag);
     // A new GPS window (the exit of the blocked area) corrects the drift like a loop does.
     std::size_t seen = 0;
     for (const auto& w : windows)
@@ -91,7 +138,135 @@ void Builder::build_network() {
   report("registration", static_cast<std::size_t>(n), static_cast<std::size_t>(n));
 }
 
-optimization::OptimizationResult Builder::solve(int node_limit, Solve mode) {
+// Closes loops from frame k; with `snap`, a small closure ties the newest frame to the
+// map: the estimate follows it (and the next frames from it) without any solve.
+LoopCloser::Correction Builder::close_loops(int k, bool snap, std::vector<Link>* closures) {
+  using Correction = LoopCloser::Correction;
+  const std::size_t first = network_.links().size();
+  const Correction c = config_.loops.enabled ? loops_.close_loops(k, map_frames_, &network_) : Correction::kNone;
+  *closures = closures_of(network_, k, first);
+  Pose2 snapped;
+  if (snap && c != Correction::kLarge && pose_from_closures(network_, *closures, &snapped))
+    network_.pose(k) = snapped, loops_.reset();
+  return c;
+}
+
+// The full step: the front end, loop closing, and the frame's place in the budget.
+// True when the whole network should be solved again.
+bool Builder::register_frame(int k, bool near_gps) {
+  const std::size_t step_first = network_.links().size();
+  loops_.travelled(front_.add_frame(k, config_.odometry_constraints, &network_, role(k - 1) == Role::kGhost));
+  std::vector<Link> closures;
+  const LoopCloser::Correction c = close_loops(k, config_.loops.snap_to_closures, &closures);
+  // A small correction: the recent frames follow the map, which stays where it is (a
+  // solve of the last frames only, its cost independent of the network's size).
+  if (c == LoopCloser::Correction::kSmall) {
+    solve(k + 1, Solve::kIncremental, first_free(k, closures));
+    loops_.reset();
+  }
+  place_frame(k, closures, near_gps, step_first);
+  return c == LoopCloser::Correction::kLarge;
+}
+
+// After a ghost the drive is on a saturated part of the map: frame k is placed by the
+// odometry from the ghost and matched to the map frames alone, like the localizer does.
+// When that makes it a ghost too, nothing else is needed (false otherwise: the links it
+// got are taken back and the full step runs).
+bool Builder::follow_on_map(int k, bool near_gps, bool* resolve) {
+  const std::size_t first = network_.links().size();
+  const Pose2 step = network_.frame(k - 1).odometry.between(network_.frame(k).odometry);
+  network_.pose(k) = network_.pose(k - 1) * step;
+  const double length = std::hypot(step.x, step.y);
+  network_.set_travel(k, network_.travel(k - 1) + length);
+  loops_.travelled(length);
+  std::vector<Link> closures;
+  const LoopCloser::Correction c = close_loops(k, true, &closures);  // nothing else places a ghost
+  const bool ghost = c != LoopCloser::Correction::kLarge && is_revisit(closures, config_.budget) &&
+                     saturated(closures, near_gps);
+  if (!ghost) {
+    network_.remove_links_from(first, [k](const Link& l) { return l.to == k || l.from == k; });
+    *resolve = c == LoopCloser::Correction::kLarge;
+    return false;
+  }
+  Place& me = places_[static_cast<std::size_t>(k)];
+  me.role = Role::kGhost, ++result_.ghosts, ++result_.revisits;
+  me.closures = network_.remove_links_from(first, [&](const Link& l) { return is_ghost_link(l); });
+  return true;
+}
+
+// The solve after a small correction: of the whole network when the closures reach map
+// frames no earlier pass has revisited (news about the map's shape), but no more often
+// than once per max(global_solve_spacing_m, global_solve_spacing_per_frame_m x frames) of
+// travel, so that the solves' cost per metre stays constant as the network grows;
+// otherwise of the last local_solve_frames frames only.
+int Builder::first_free(int k, const std::vector<Link>& closures) {
+  const LoopClosureConfig& lc = config_.loops;
+  if (lc.local_solve_frames <= 0) return 0;
+  bool news = !closures.empty();
+  for (const auto& l : closures) news = news && places_[static_cast<std::size_t>(l.from)].visits == 0;
+  const double travel = network_.travel(k);
+  const double spacing_m = std::max(lc.global_solve_spacing_m, lc.global_solve_spacing_per_frame_m * (k + 1));
+  if (news && travel - last_global_solve_m_ >= spacing_m) {
+    last_global_solve_m_ = travel;
+    return 0;
+  }
+  return std::max(0, k + 1 - lc.local_solve_frames);
+}
+
+bool Builder::saturated(const std::vector<Link>& closures, bool near_gps) const {
+  if (near_gps || closures.empty()) return false;
+  for (const auto& l : closures) {
+    const Place& p = places_[static_cast<std::size_t>(l.from)];
+    if (p.visits < config_.budget.visits_per_frame || p.last_visit == visit_) return false;
+  }
+  return true;
+}
+
+bool Builder::in_gps_window(double t_s, const std::vector<GpsWindow>& windows) const {
+  const double margin_s = config_.gps.window_gap_s;
+  for (const auto& w : windows)
+    if (t_s >= gps_[w.begin].timestamp_s - margin_s && t_s <= gps_[w.end - 1].timestamp_s + margin_s) return true;
+  return false;
+}
+
+// Frame k is a map frame, a visitor (its links refine the map frames it revisits) or,
+// when those map frames have had their share of visitors, a ghost: it was registered to
+// follow the drive, but its links leave the network (frame_budget.hpp).
+void Builder::place_frame(int k, const std::vector<Link>& closures, bool near_gps, std::size_t step_first) {
+  Place& me = places_[static_cast<std::size_t>(k)];
+  if (!is_revisit(closures, config_.budget)) {
+    me.role = Role::kMapFrame, map_frames_.push_back(k);
+  } else {
+    // Consecutive revisits are one visit: a place counts passes, not frames.
+    if (role(k - 1) != Role::kVisitor) ++visit_;
+    const bool ghost = saturated(closures, near_gps);
+    me.role = ghost ? Role::kGhost : Role::kVisitor;
+    ++result_.revisits;
+    if (ghost) ++result_.ghosts;
+    for (const auto& l : closures) {
+      Place& p = places_[static_cast<std::size_t>(l.from)];
+      if (!ghost && p.last_visit != visit_) ++p.visits, p.last_visit = visit_;
+    }
+  }
+  if (me.role != Role::kGhost && role(k - 1) == Role::kGhost) promote(k - 1);
+  const std::vector<Link> removed = network_.remove_links_from(step_first, [&](const Link& l) { return is_ghost_link(l); });
+  if (me.role == Role::kGhost)
+    for (const auto& l : removed)
+      if (l.to == k && l.kind == NetworkEdge::Kind::kLoop) me.closures.push_back(l);
+}
+
+// The drive leaves the saturated map at ghost g: g rejoins the network by its closures
+// to the map so that the frames after it hang on the map.
+void Builder::promote(int g) {
+  Place& p = places_[static_cast<std::size_t>(g)];
+  p.role = Role::kVisitor;
+  for (const auto& l : p.closures)
+    if (l.kind == NetworkEdge::Kind::kLoop && !is_ghost_link(l)) network_.add(l);
+  p.closures.clear();
+  --result_.ghosts;
+}
+
+optimization::OptimizationResult Builder::solve(int node_limit, Solve mode, int first_free) {
   const bool final = mode == Solve::kFinal;
   const bool robust = mode != Solve::kFinal;
   optimization::PoseGraph graph;
@@ -114,12 +289,19 @@ optimization::OptimizationResult Builder::solve(int node_limit, Solve mode) {
       add_gps_constraints(network_.frames(), gps, config_.gps, static_cast<std::size_t>(node_limit), &graph);
   if (final) result_.gps = stats;
   optimization::OptimizerConfig oc = config_.optimizer;
+  // Ghosts have no links: held where the map placed them, they cost the solver nothing.
+  for (int k = 0; k < node_limit; ++k)
+    if (k < first_free || role(k) == Role::kGhost) oc.fixed_nodes.push_back(k);
+  if (!oc.fixed_nodes.empty() && !graph.has_absolute_constraints()) oc.fixed_nodes.push_back(0);
   oc.compute_covariances = final && config_.optimizer.compute_covariances;
   if (mode == Solve::kIncremental) oc.max_rounds = std::min(oc.max_rounds, 3);
+  const auto t0 = Clock::now();
   optimization::OptimizationResult r = optimization::optimize(graph, oc);
+  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (mode == Solve::kIncremental) (first_free > 0 ? result_.local_solve_s : result_.incremental_solve_s) += seconds;
   if (r.ok())
     for (int k = 0; k < node_limit; ++k) network_.pose(k) = r.poses[static_cast<std::size_t>(k)];
-  if (mode == Solve::kIncremental) ++result_.incremental_solves;
+  if (mode == Solve::kIncremental) ++(first_free > 0 ? result_.local_solves : result_.incremental_solves);
   return r;
 }
 
@@ -175,6 +357,26 @@ void Builder::collect_stats() {
   result_.correlative_found = l.correlative_found;
 }
 
+// The result holds the map frames only; edges between them keep their kind.
+void Builder::select_map_frames() {
+  std::vector<int> slot(static_cast<std::size_t>(network_.size()), -1);
+  const auto& covariances = result_.final_solve.covariances;
+  const std::vector<Pose2> initial = std::move(result_.initial_poses);
+  result_.initial_poses.clear();
+  for (std::size_t s = 0; s < map_frames_.size(); ++s) {
+    const auto k = static_cast<std::size_t>(map_frames_[s]);
+    slot[k] = static_cast<int>(s);
+    result_.map_frames.push_back(k);
+    result_.poses.push_back(network_.pose(static_cast<int>(k)));
+    if (k < initial.size()) result_.initial_poses.push_back(initial[k]);
+    if (k < covariances.size()) result_.covariances.push_back(covariances[k]);
+  }
+  for (const auto& l : network_.links()) {
+    const int a = slot[static_cast<std::size_t>(l.from)], b = slot[static_cast<std::size_t>(l.to)];
+    if (a >= 0 && b >= 0) result_.edges.push_back({a, b, l.kind});
+  }
+}
+
 MappingResult Builder::run() {
   const int n = network_.size();
   if (n < 2) {
@@ -193,7 +395,7 @@ MappingResult Builder::run() {
   t0 = Clock::now();
   solve(n, Solve::kRobust);
   for (int pass = 0; config_.dense.enabled && pass < config_.dense.passes; ++pass) {
-    loops_.dense_pass(&network_, [&](std::size_t done, std::size_t total) { report("dense overlap", done, total); });
+    loops_.dense_pass(map_frames_, &network_, [&](std::size_t done, std::size_t total) { report("dense overlap", done, total); });
     solve(n, Solve::kRobust);
   }
   time_stage("dense overlap", t0);
@@ -222,14 +424,20 @@ MappingResult Builder::run() {
     return result_;
   }
   result_.ok = true;
-  result_.poses = network_.poses();
   result_.gps_fit = gps_fit_report(network_.frames(), network_.poses(), gps_, config_.gps);
-  result_.covariances = result_.final_solve.covariances;
-  for (const auto& l : network_.links()) result_.edges.push_back({l.from, l.to, l.kind});
+  select_map_frames();
   return result_;
 }
 
 }  // namespace
+
+std::vector<KeyFrame> select_frames(const std::vector<KeyFrame>& frames, const MappingResult& result) {
+  std::vector<KeyFrame> out;
+  out.reserve(result.map_frames.size());
+  for (std::size_t k : result.map_frames)
+    if (k < frames.size()) out.push_back(frames[k]);
+  return out;
+}
 
 MappingResult build_map(const std::vector<KeyFrame>& frames, const std::vector<GpsObservation>& gps,
                         const MappingConfig& config, const ProgressCallback& progress) {

@@ -5,9 +5,14 @@
 //  2. the front end (front_end.hpp): each frame registered against a local map of the
 //     recent frames and with its predecessors (section 2), the odometry between
 //     consecutive frames, and the GPS constraints (section 3.4);
-//  3. the loop closer (loop_closer.hpp): the network grows with every earlier frame that
-//     overlaps under the current estimate, each closure re-optimising the network so
-//     the next search starts from corrected poses;
+//  3. the loop closer (loop_closer.hpp): the network grows with every earlier map frame
+//     that overlaps under the current estimate; a small closure moves the newest frames
+//     onto the map (a solve of the last frames only), a confirmed large one re-optimises
+//     the whole network so the next search starts from corrected poses;
+//  3b. the frame budget (frame_budget.hpp): a frame that only revisits a map frame's
+//     place is no map frame itself; over a place driven more often than the budget
+//     allows, frames follow the drive on the map and leave no link, so the network
+//     grows with the area covered, not with the hours driven;
 //  4. a final pass registers every overlapping pair left, then the Lu-Milios
 //     optimisation of all poses together (section 3.4), re-linearised until the update
 //     vanishes, with the marginal covariance of every frame.
@@ -17,6 +22,7 @@
 
 #include "filter/motion_model.hpp"
 #include "mapping/gps_anchor.hpp"
+#include "mapping/frame_budget.hpp"
 #include "mapping/front_end.hpp"
 #include "mapping/gps_report.hpp"
 #include "mapping/loop_closer.hpp"
@@ -32,6 +38,7 @@ struct MappingConfig {
   double icp_covariance_scale = 4.0;  ///< ICP covariances are optimistic; inflate before use
   SequentialConfig sequential;
   LoopClosureConfig loops;
+  FrameBudgetConfig budget;
   DenseConfig dense;
   GpsAnchorConfig gps;
   optimization::OptimizerConfig optimizer;
@@ -58,6 +65,12 @@ struct MappingResult {
   std::string message;              ///< why not ok
   bool georeferenced = false;       ///< GPS anchored the map
   GpsAlignment initial_alignment;   ///< odometry -> map from the entry window
+  /// The input frames that became map frames (ascending); the others only revisited a
+  /// place a map frame already holds (frame_budget.hpp). The vectors below and the
+  /// edges' indices are per map frame.
+  std::vector<std::size_t> map_frames;
+  std::size_t revisits = 0;  ///< frames that only revisited a map frame's place ...
+  std::size_t ghosts = 0;    ///< ... of which these left no link in the network
   std::vector<Pose2> initial_poses;  ///< dead reckoning in the map frame
   std::vector<Pose2> poses;          ///< optimised
   std::vector<Eigen::Matrix3d> covariances;
@@ -71,7 +84,9 @@ struct MappingResult {
   std::size_t outliers_dropped = 0;  ///< registration constraints the final solve contradicted
   double registration_scale = 1.0;  ///< final covariance factor of the registration constraints
   double odometry_scale = 1.0;      ///< and of the odometry constraints
-  std::size_t incremental_solves = 0;
+  std::size_t incremental_solves = 0;  ///< of the whole network while closing loops
+  std::size_t local_solves = 0;        ///< of the last frames only
+  double incremental_solve_s = 0.0, local_solve_s = 0.0;  ///< their time
   GpsConstraintStats gps;
   std::size_t gps_outliers = 0;  ///< fixes inconsistent with their window's odometry track
   GpsFitReport gps_fit;          ///< the solved map against the fixes it used
@@ -79,6 +94,9 @@ struct MappingResult {
   std::vector<NetworkEdge> edges;
   std::vector<StageTime> times;
 };
+
+/// The map frames among `frames` (MappingResult::map_frames).
+std::vector<KeyFrame> select_frames(const std::vector<KeyFrame>& frames, const MappingResult& result);
 
 MappingResult build_map(const std::vector<KeyFrame>& frames, const std::vector<GpsObservation>& gps,
                         const MappingConfig& config, const ProgressCallback& progress = {});

@@ -12,10 +12,16 @@ Eigen::Vector2d scan_centre(const ScanPoints& s) {
 }  // namespace
 
 Network::Network(const std::vector<KeyFrame>& frames) : frames_(frames) {
-  refs_.reserve(frames.size());
-  for (const auto& f : frames) refs_.emplace_back(f.scan), centres_.push_back(scan_centre(f.scan));
+  refs_.resize(frames.size());
+  for (const auto& f : frames) centres_.push_back(scan_centre(f.scan));
   for (const auto& f : frames) poses_.push_back(f.odometry);
   travel_at_.assign(frames.size(), 0.0);
+}
+
+const registration::ReferenceScan& Network::reference(int k) const {
+  auto& ref = refs_[static_cast<std::size_t>(k)];
+  if (!ref) ref = std::make_unique<registration::ReferenceScan>(frame(k).scan);
+  return *ref;
 }
 
 void Network::add(const Link& link) {

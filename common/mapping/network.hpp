@@ -5,6 +5,7 @@
 // end (front_end.hpp) and the loop closer (loop_closer.hpp) add to it; the map builder
 // (map_builder.hpp) solves it.
 #include <Eigen/Core>
+#include <memory>
 #include <set>
 #include <utility>
 #include <vector>
@@ -41,7 +42,11 @@ class Network {
   const std::vector<KeyFrame>& frames() const { return frames_; }
   const KeyFrame& frame(int k) const { return frames_[static_cast<std::size_t>(k)]; }
   int size() const { return static_cast<int>(frames_.size()); }
-  const registration::ReferenceScan& reference(int k) const { return refs_[static_cast<std::size_t>(k)]; }
+  /// Frame k's scan ready for registration, built on first use (a kd-tree per frame
+  /// costs as much memory as the scan: frames that are never a reference never build one).
+  const registration::ReferenceScan& reference(int k) const;
+  /// Frees frame k's reference once no registration will use it again.
+  void release_reference(int k) { refs_[static_cast<std::size_t>(k)].reset(); }
   const std::vector<Eigen::Vector2d>& scan_centres() const { return centres_; }
 
   std::vector<Pose2>& poses() { return poses_; }
@@ -59,6 +64,22 @@ class Network {
   bool linked(int from, int to) const { return linked_.count({from, to}) > 0; }
   /// Replaces the links (after pruning); the linked pairs follow.
   void set_links(std::vector<Link> links);
+  /// Removes the links from index `first` on for which drop(link) is true; returns them.
+  template <typename Drop>
+  std::vector<Link> remove_links_from(std::size_t first, Drop drop) {
+    std::vector<Link> removed;
+    std::size_t out = first;
+    for (std::size_t i = first; i < links_.size(); ++i) {
+      if (drop(links_[i])) {
+        linked_.erase({links_[i].from, links_[i].to});
+        removed.push_back(links_[i]);
+      } else {
+        links_[out++] = links_[i];
+      }
+    }
+    links_.resize(out);
+    return removed;
+  }
 
   /// Registers frame k against `reference` (in frame i's coordinates) and adds the link
   /// when ICP trusts the match and it explains min_inlier of the scan.
@@ -68,7 +89,7 @@ class Network {
 
  private:
   const std::vector<KeyFrame>& frames_;
-  std::vector<registration::ReferenceScan> refs_;
+  mutable std::vector<std::unique_ptr<registration::ReferenceScan>> refs_;
   std::vector<Eigen::Vector2d> centres_;
   std::vector<Pose2> poses_;
   std::vector<double> travel_at_;

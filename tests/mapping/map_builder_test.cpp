@@ -52,6 +52,13 @@ SyntheticDrive make_drive(bool with_gps) {
   return d;
 }
 
+// The true poses of the frames that became map frames.
+std::vector<Pose2> truth_of_map_frames(const SyntheticDrive& d, const MappingResult& r) {
+  std::vector<Pose2> out;
+  for (std::size_t k : r.map_frames) out.push_back(d.truth.at(k));
+  return out;
+}
+
 double rmse(const std::vector<Pose2>& a, const std::vector<Pose2>& b) {
   double s = 0.0;
   for (std::size_t k = 0; k < a.size(); ++k) s += std::pow(translation_distance(a[k], b[k]), 2);
@@ -63,15 +70,17 @@ TEST(MapBuilder, RecoversTheTruePosesOfAGeoreferencedLoop) {
   const MappingResult r = build_map(d.frames, d.gps, MappingConfig{});
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_TRUE(r.georeferenced);
-  EXPECT_GT(rmse(r.initial_poses, d.truth), 2.0);  // dead reckoning is far off ...
-  EXPECT_LT(rmse(r.poses, d.truth), 0.05);         // ... the map within 5 cm RMS
+  const std::vector<Pose2> truth = truth_of_map_frames(d, r);
+  ASSERT_EQ(r.poses.size(), truth.size());
+  EXPECT_GT(rmse(r.initial_poses, truth), 2.0);  // dead reckoning is far off ...
+  EXPECT_LT(rmse(r.poses, truth), 0.05);         // ... the map within 5 cm RMS
   double worst_heading = 0.0;
-  for (std::size_t k = 0; k < d.truth.size(); ++k) worst_heading = std::max(worst_heading, heading_distance(r.poses[k], d.truth[k]));
+  for (std::size_t k = 0; k < truth.size(); ++k) worst_heading = std::max(worst_heading, heading_distance(r.poses[k], truth[k]));
   EXPECT_LT(rad_to_deg(worst_heading), 0.5);
   EXPECT_GT(r.loops.kept, 0u);  // the second lap closed onto the first
   EXPECT_TRUE(r.final_solve.converged);
   EXPECT_LE(r.final_solve.rounds, 5);
-  ASSERT_EQ(r.covariances.size(), d.truth.size());
+  ASSERT_EQ(r.covariances.size(), truth.size());
   for (const auto& c : r.covariances) EXPECT_GE(c.diagonal().minCoeff(), 0.0);
 }
 
@@ -83,8 +92,29 @@ TEST(MapBuilder, WithoutGpsTheMapIsInTheOdometryFrameFromTheFirstPose) {
   EXPECT_LT(translation_distance(r.poses.front(), d.frames.front().odometry), 1e-6);  // first pose held
   // The shape is right: truth seen from the first pose.
   std::vector<Pose2> truth_from_first;
-  for (const auto& p : d.truth) truth_from_first.push_back(d.truth.front().between(p));
+  for (const auto& p : truth_of_map_frames(d, r)) truth_from_first.push_back(d.truth.front().between(p));
   EXPECT_LT(rmse(r.poses, truth_from_first), 0.10);
+}
+
+// The second lap drives over the first one's frames: with the frame budget most of its
+// frames only revisit a map frame's place, the map holds about one lap, and it is as
+// good as the map of every frame.
+TEST(MapBuilder, TheSecondLapRefinesTheFirstInsteadOfDoublingIt) {
+  const SyntheticDrive d = make_drive(true);
+  MappingConfig all;
+  all.budget.enabled = false;
+  const MappingResult every = build_map(d.frames, d.gps, all);
+  const MappingResult budget = build_map(d.frames, d.gps, MappingConfig{});
+  ASSERT_TRUE(every.ok && budget.ok);
+  EXPECT_EQ(every.map_frames.size(), d.frames.size());
+  EXPECT_EQ(every.revisits, 0u);
+  EXPECT_GT(budget.revisits, d.frames.size() / 4);
+  EXPECT_EQ(budget.map_frames.size() + budget.revisits, d.frames.size());
+  EXPECT_LT(rmse(budget.poses, truth_of_map_frames(d, budget)), 0.05);
+  for (const auto& e : budget.edges) {  // edges are between map frames
+    EXPECT_LT(static_cast<std::size_t>(e.to), budget.map_frames.size());
+    EXPECT_LT(static_cast<std::size_t>(e.from), budget.map_frames.size());
+  }
 }
 
 TEST(MapBuilder, TooFewFramesIsAnErrorNotACrash) {

@@ -1,0 +1,50 @@
+// The per-place frame budget: which loop closures make a frame a revisit, and the pose
+// a frame takes from its closures.
+#include <gtest/gtest.h>
+
+#include "core/angles.hpp"
+#include "mapping/frame_budget.hpp"
+
+namespace umbra::mapping {
+namespace {
+
+Link closure(int from, int to, const Pose2& measurement, double sigma_m) {
+  Link l;
+  l.from = from, l.to = to, l.measurement = measurement, l.kind = NetworkEdge::Kind::kLoop;
+  l.covariance = Eigen::Matrix3d::Identity() * sigma_m * sigma_m;
+  return l;
+}
+
+TEST(FrameBudget, AClosureNextToAMapFrameIsARevisit) {
+  FrameBudgetConfig c;
+  c.radius_m = 1.0, c.heading_deg = 30.0;
+  EXPECT_TRUE(is_revisit({closure(0, 9, Pose2(0.6, -0.7, deg_to_rad(29.0)), 0.1)}, c));
+  EXPECT_FALSE(is_revisit({closure(0, 9, Pose2(0.8, 0.7, 0.0), 0.1)}, c));               // 1.06 m away
+  EXPECT_FALSE(is_revisit({closure(0, 9, Pose2(0.1, 0.0, deg_to_rad(31.0)), 0.1)}, c));  // turned
+  // Heading differences wrap: -179 deg and +181 deg are the same direction.
+  EXPECT_FALSE(is_revisit({closure(0, 9, Pose2(0.1, 0.0, deg_to_rad(181.0)), 0.1)}, c));
+  EXPECT_TRUE(is_revisit({closure(0, 9, Pose2(0.1, 0.0, deg_to_rad(-359.0)), 0.1)}, c));
+  // One close closure among far ones is enough; none at all is not a revisit.
+  EXPECT_TRUE(is_revisit({closure(0, 9, Pose2(5.0, 0.0, 0.0), 0.1), closure(1, 9, Pose2(0.2, 0.0, 0.0), 0.1)}, c));
+  EXPECT_FALSE(is_revisit({}, c));
+  c.enabled = false;
+  EXPECT_FALSE(is_revisit({closure(0, 9, Pose2(0.0, 0.0, 0.0), 0.1)}, c));
+}
+
+TEST(FrameBudget, TheFrameTakesThePoseOfItsMostCertainClosure) {
+  std::vector<KeyFrame> frames(3);
+  Network network(frames);
+  network.pose(0) = Pose2(10.0, 0.0, deg_to_rad(90.0));
+  network.pose(1) = Pose2(0.0, 5.0, 0.0);
+  const Link loose = closure(1, 2, Pose2(1.0, 0.0, 0.0), 0.5);
+  const Link tight = closure(0, 2, Pose2(2.0, 0.0, deg_to_rad(-90.0)), 0.05);
+  Pose2 p;
+  ASSERT_TRUE(pose_from_closures(network, {loose, tight}, &p));
+  // Frame 0 looks north: 2 m ahead of it is (10, 2), facing east again.
+  EXPECT_LT(translation_distance(p, Pose2(10.0, 2.0, 0.0)), 1e-12);
+  EXPECT_LT(heading_distance(p, Pose2(10.0, 2.0, 0.0)), 1e-12);
+  EXPECT_FALSE(pose_from_closures(network, {}, &p));
+}
+
+}  // namespace
+}  // namespace umbra::mapping
