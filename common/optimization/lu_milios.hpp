@@ -8,6 +8,7 @@
 // never an inverse), the poses are updated X_i = X^_i + H_i^-1 V_i, and the whole is
 // repeated from the new poses (Gauss-Newton) until the update vanishes.
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,20 @@ struct RoundStats {
   double time_s = 0.0;                    ///< linearise, factorise, solve, update
 };
 
+/// Where the time of one optimize() call went: CPU time of the process (all its threads),
+/// s, which unlike wall time does not grow when other programs share the core. build_s
+/// covers every linearisation (the first system and one after each round's update).
+struct OptimizationTimes {
+  double setup_s = 0.0;       ///< validate, gauge, block pattern of the normal matrix
+  double analyze_s = 0.0;     ///< fill-reducing ordering and symbolic factor (0 when reused)
+  double build_s = 0.0;       ///< linearise every constraint, accumulate H and b
+  double factorize_s = 0.0;   ///< numeric factorisations of the rounds
+  double solve_s = 0.0;       ///< triangular solves of the rounds
+  double covariance_s = 0.0;  ///< factorisation at the final poses + diagonal blocks of the inverse
+  double evaluate_s = 0.0;    ///< Mahalanobis distance of every constraint at the final poses
+  double total_s = 0.0;
+};
+
 struct OptimizationResult {
   OptimizationStatus status = OptimizationStatus::kOk;
   std::string message;     ///< empty when kOk
@@ -59,6 +74,10 @@ struct OptimizationResult {
   int num_components = 0;        ///< connected parts of the constraint network
   std::vector<int> fixed_nodes;  ///< nodes held fixed (gauge), sorted
   SolverStats solver;
+  OptimizationTimes times;
+  /// The symbolic analysis of an earlier call of the same PoseOptimizer was reused (its
+  /// normal matrix had the same pattern).
+  bool analysis_reused = false;
 
   bool ok() const { return status == OptimizationStatus::kOk; }
 };
@@ -67,5 +86,35 @@ struct OptimizationResult {
 /// come back as `status` and `message`. Each call owns its CHOLMOD state, so calls on
 /// different threads do not interfere.
 OptimizationResult optimize(const PoseGraph& graph, const OptimizerConfig& config = {});
+
+/// optimize() for a caller that solves graphs of the same shape again and again (the
+/// robust, calibration and final solves of one network; rounds of outlier removal that
+/// leave the pairs of linked nodes as they were): the CHOLMOD state, the fill-reducing
+/// ordering and the symbolic analysis (elimination tree, pattern of L) of the last call
+/// are kept, and reused when the next graph's normal matrix has exactly the same
+/// pattern (same nodes, same fixed nodes, same set of linked pairs) and the same
+/// solver options. The result is the same as optimize()'s; not thread-safe.
+///
+/// Both assemble the normal matrix directly in the elimination order (the poses'
+/// blocks renumbered by the fill-reducing ordering), so CHOLMOD factorises it as it is
+/// instead of permuting (transposing twice) a copy at every factorisation.
+class PoseOptimizer {
+ public:
+  PoseOptimizer();
+  ~PoseOptimizer();
+  PoseOptimizer(const PoseOptimizer&) = delete;
+  PoseOptimizer& operator=(const PoseOptimizer&) = delete;
+
+  OptimizationResult optimize(const PoseGraph& graph, const OptimizerConfig& config = {});
+  /// Calls whose analysis was reused, and calls in all.
+  int reused_analyses() const { return reused_; }
+  int calls() const { return calls_; }
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+  int reused_ = 0;
+  int calls_ = 0;
+};
 
 }  // namespace umbra::optimization

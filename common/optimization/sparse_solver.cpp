@@ -4,6 +4,7 @@
 
 #include <cholmod.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -226,7 +227,31 @@ FactorReport SparseCholesky::Impl::order_blocks(const SymmetricBlockMatrix& m, s
   return {};
 }
 
-FactorReport SparseCholesky::analyze(const SymmetricBlockMatrix& m) {
+FactorReport SparseCholesky::block_ordering(const SymmetricBlockMatrix& m, std::vector<int>* order) {
+  // The ordering of analyze() itself, as CHOLMOD finally uses it (postordered), so that
+  // the matrix assembled in this order is factorised exactly as analyze() + factorize()
+  // would factorise the original.
+  if (FactorReport r = analyze(m); !r.ok()) return r;
+  Impl& s = *impl_;
+  std::vector<int> perm;
+  if (s.stats.block_aligned && s.factor->Perm) {
+    const int* p = static_cast<const int*>(s.factor->Perm);
+    perm.assign(p, p + m.dimension());
+  } else if (FactorReport r = s.order_blocks(m, &perm); !r.ok()) {
+    return r;
+  }
+  s.factor.reset();
+  s.matrix.reset();
+  order->resize(static_cast<std::size_t>(m.num_blocks()));
+  for (std::size_t k = 0; k < order->size(); ++k) (*order)[k] = perm[kB * k] / kB;
+  return {};
+}
+
+FactorReport SparseCholesky::analyze(const SymmetricBlockMatrix& m) { return analyze_with(m, false); }
+
+FactorReport SparseCholesky::analyze_in_given_order(const SymmetricBlockMatrix& m) { return analyze_with(m, true); }
+
+FactorReport SparseCholesky::analyze_with(const SymmetricBlockMatrix& m, bool natural) {
   Impl& s = *impl_;
   const auto start = std::chrono::steady_clock::now();
   const auto n = static_cast<std::size_t>(m.dimension());
@@ -239,10 +264,11 @@ FactorReport SparseCholesky::analyze(const SymmetricBlockMatrix& m) {
   std::copy(m.row_indices().begin(), m.row_indices().end(), static_cast<int*>(s.matrix->i));
   std::fill_n(static_cast<double*>(s.matrix->x), nnz, 0.0);
   std::vector<int> perm;
-  if (FactorReport r = s.order_blocks(m, &perm); !r.ok()) return r;
+  if (!natural)
+    if (FactorReport r = s.order_blocks(m, &perm); !r.ok()) return r;
   {
-    const OrderingScope scope(s.c(), CHOLMOD_GIVEN);
-    s.factor.reset(cholmod_analyze_p(s.matrix.get(), perm.data(), nullptr, 0, s.c()));
+    const OrderingScope scope(s.c(), natural ? CHOLMOD_NATURAL : CHOLMOD_GIVEN);
+    s.factor.reset(cholmod_analyze_p(s.matrix.get(), natural ? nullptr : perm.data(), nullptr, 0, s.c()));
   }
   if (!s.factor || s.c()->status < CHOLMOD_OK) return failure("analyze", s.c()->status);
   s.stats.dimension = m.dimension();
@@ -253,6 +279,17 @@ FactorReport SparseCholesky::analyze(const SymmetricBlockMatrix& m) {
   s.stats.block_aligned = is_block_aligned(s.factor.get());
   s.stats.analyze_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return {};
+}
+
+bool SparseCholesky::analysed_pattern_equals(const SymmetricBlockMatrix& m) const {
+  const Impl& s = *impl_;
+  if (!s.factor || !s.matrix || s.matrix->ncol != static_cast<std::size_t>(m.dimension()) ||
+      s.matrix->nzmax != m.row_indices().size())
+    return false;
+  const int* p = static_cast<const int*>(s.matrix->p);
+  const int* i = static_cast<const int*>(s.matrix->i);
+  return std::equal(m.column_starts().begin(), m.column_starts().end(), p) &&
+         std::equal(m.row_indices().begin(), m.row_indices().end(), i);
 }
 
 FactorReport SparseCholesky::factorize(const SymmetricBlockMatrix& m) {

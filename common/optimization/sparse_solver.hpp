@@ -60,8 +60,19 @@ class SparseCholesky {
   SparseCholesky& operator=(const SparseCholesky&) = delete;
 
   /// Fill-reducing ordering of the block pattern of `m`, expanded to its variables, and the
-  /// symbolic analysis; once, before any factorize().
+  /// symbolic analysis; once, before any factorize(). CHOLMOD then permutes (two
+  /// transposes of A) at every factorisation.
   FactorReport analyze(const SymmetricBlockMatrix& m);
+  /// The fill-reducing ordering analyze() would use, as blocks: `(*order)[k]` is the block
+  /// of `m` eliminated k-th.
+  FactorReport block_ordering(const SymmetricBlockMatrix& m, std::vector<int>* order);
+  /// Symbolic analysis of a matrix already assembled in elimination order (blocks
+  /// renumbered by block_ordering()): the natural ordering, so that factorize() hands
+  /// the matrix to CHOLMOD as it is, without permuting it.
+  FactorReport analyze_in_given_order(const SymmetricBlockMatrix& m);
+  /// True when analyze() has run on a matrix with exactly the pattern of `m` (then
+  /// factorize(m) may follow without a new analysis).
+  bool analysed_pattern_equals(const SymmetricBlockMatrix& m) const;
   /// Numeric factorisation A = L L^T (fill-reducing permutation) of the values of `m`,
   /// which must have the analysed pattern.
   FactorReport factorize(const SymmetricBlockMatrix& m);
@@ -78,6 +89,7 @@ class SparseCholesky {
   SolverStats stats() const;
 
  private:
+  FactorReport analyze_with(const SymmetricBlockMatrix& m, bool natural);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -1,8 +1,13 @@
 // bench_optimizer: times the Lu-Milios map optimisation of Yang et al. 2011, section 3.4
 // (linearised constraints, V = (G^T C^-1 G)^-1 G^T C^-1 D solved with CHOLMOD, repeated)
-// on a seeded synthetic lawnmower drive: odometry-like constraints to the next few frames,
-// loop closures between neighbouring lanes (a share of them gross outliers), and GPS pose
-// priors at the entry and exit poses X_0, X_n.
+// on a seeded synthetic drive, GPS pose priors at the entry and exit poses X_0, X_n:
+//   lawnmower: odometry-like constraints to the next few frames, loop closures between
+//     neighbouring lanes (a share of them gross outliers);
+//   loop: a drive round the same loop again and again (a city block), the same odometry
+//     constraints, and every few frames a loop closure to the frame at the same place one
+//     lap earlier: the network of a mapper that links each pass to the previous one.
+// --sizes N1,N2,... times each part (setup, analysis, linearisation, factorisation, solve,
+// covariances) for each size and prints one markdown table.
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -11,6 +16,7 @@
 #include <iomanip>
 #include <iostream>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -23,8 +29,15 @@ namespace {
 using umbra::Pose2;
 namespace opt = umbra::optimization;
 
+enum class GraphKind { kLawnmower, kLoop };
+
 struct BenchConfig {
+  GraphKind graph = GraphKind::kLawnmower;
   int nodes = 1000;
+  std::vector<int> sizes;  ///< table mode: one row per size
+  int lap_nodes = 500;     ///< loop: frames per lap (one per metre)
+  int closure_every = 10;  ///< loop: frames between loop closures
+  bool reuse = false;      ///< time repeated calls of one PoseOptimizer (analysis reused)
   int constraints = 10000;
   int repeats = 5;
   int seed = 1;
@@ -49,6 +62,20 @@ std::vector<Pose2> lawnmower(const BenchConfig& b) {
   for (int k = 0; k < b.nodes; ++k) {
     const Eigen::Vector2d d = points[std::min(k + 1, b.nodes - 1)] - points[std::max(k - 1, 0)];
     poses.emplace_back(points[k].x(), points[k].y(), std::atan2(d.y(), d.x()));
+  }
+  return poses;
+}
+
+/// A circle of lap_nodes metres, driven round and round, the lane drifting by up to a
+/// metre from lap to lap; one frame per metre.
+std::vector<Pose2> loop_drive(const BenchConfig& b) {
+  const double kTwoPi = 2.0 * M_PI;
+  const double radius = b.lap_nodes / kTwoPi;
+  std::vector<Pose2> poses;
+  for (int k = 0; k < b.nodes; ++k) {
+    const double a = kTwoPi * k / b.lap_nodes;
+    const double r = radius + 0.5 * std::sin(0.7 * k / b.lap_nodes) + 0.3 * std::sin(0.2 * k);
+    poses.emplace_back(r * std::cos(a), r * std::sin(a), umbra::wrap_angle(a + M_PI / 2));
   }
   return poses;
 }
@@ -95,6 +122,24 @@ std::vector<int> add_loop_closures(const BenchConfig& b, const std::vector<Pose2
   return outliers;
 }
 
+/// loop: every closure_every frames after the first lap, a closure to the frame one lap earlier.
+std::vector<int> add_lap_closures(const BenchConfig& b, const std::vector<Pose2>& truth, opt::PoseGraph* g,
+                                  std::mt19937* rng) {
+  const opt::RobustKernel kernel =
+      b.cauchy_scale > 0 ? opt::RobustKernel::cauchy(b.cauchy_scale) : opt::RobustKernel::none();
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<int> outliers;
+  for (int j = b.lap_nodes; j < b.nodes; j += b.closure_every) {
+    const int i = j - b.lap_nodes;
+    Pose2 z = noisy(truth[i].between(truth[j]), 0.03, 0.003, rng);
+    const bool outlier = u(*rng) < b.outlier_fraction;
+    if (outlier) z = z * Pose2(2.0 + 3.0 * u(*rng), 1.0 - 2.0 * u(*rng), 0.2);
+    const int k = g->add_relative(i, j, z, covariance(0.03, 0.003), kernel);
+    if (outlier) outliers.push_back(k);
+  }
+  return outliers;
+}
+
 /// The same graph without the outliers and without any robust kernel.
 opt::PoseGraph without_outliers(const opt::PoseGraph& g, const std::vector<int>& outliers) {
   opt::PoseGraph clean = g;
@@ -109,14 +154,14 @@ opt::PoseGraph without_outliers(const opt::PoseGraph& g, const std::vector<int>&
 
 opt::PoseGraph build_graph(const BenchConfig& b, std::vector<Pose2>* truth, std::vector<int>* outliers) {
   std::mt19937 rng(static_cast<unsigned>(b.seed));
-  *truth = lawnmower(b);
+  *truth = b.graph == GraphKind::kLoop ? loop_drive(b) : lawnmower(b);
   opt::PoseGraph g;
   g.initial_poses.push_back(truth->front());
   add_odometry(b, *truth, &g, &rng);
   // Dead reckoning along the i -> i+1 constraints (the first of each node's group).
   for (const auto& c : g.relative)
     if (c.to == c.from + 1) g.initial_poses.push_back(g.initial_poses.back() * c.measurement);
-  *outliers = add_loop_closures(b, *truth, &g, &rng);
+  *outliers = b.graph == GraphKind::kLoop ? add_lap_closures(b, *truth, &g, &rng) : add_loop_closures(b, *truth, &g, &rng);
   g.add_prior(0, noisy(truth->front(), 0.05, 0.01, &rng), covariance(0.05, 0.01));
   g.add_prior(b.nodes - 1, noisy(truth->back(), 0.05, 0.01, &rng), covariance(0.05, 0.01));
   return g;
@@ -160,6 +205,7 @@ BenchConfig parse(int argc, char** argv, bool* help) {
   BenchConfig b;
   std::string nodes, constraints, repeats, seed, outliers, cauchy, method = "simplicial", ordering = "auto",
                                                                    marginals = "takahashi";
+  std::string graph = "lawnmower", sizes, lap_nodes, closure_every;
   bool no_covariances = false;
   umbra::app::Options o("bench_optimizer", "[OPTIONS]",
                         "Times the Lu-Milios pose optimisation (CHOLMOD) on a seeded synthetic drive and prints\n"
@@ -175,6 +221,12 @@ BenchConfig parse(int argc, char** argv, bool* help) {
   o.value("marginals", "KIND", "covariances by takahashi (recurrence on L) or solves (sparse CHOLMOD solves)",
           &marginals);
   o.flag("no-covariances", "skip the marginal covariances", &no_covariances);
+  o.value("graph", "KIND", "lawnmower (lanes side by side) or loop (laps of one loop, default lawnmower)", &graph);
+  o.value("sizes", "N,N,...", "table mode: time every part for each number of poses (--constraints is then ignored)",
+          &sizes);
+  o.value("lap-nodes", "N", "loop: poses per lap, one per metre (default 500)", &lap_nodes);
+  o.value("closure-every", "K", "loop: poses between loop closures to the lap before (default 10)", &closure_every);
+  o.flag("reuse", "table mode: also time a second call of one PoseOptimizer (symbolic analysis reused)", &b.reuse);
   *help = !o.parse(argc, argv);
   if (!nodes.empty()) b.nodes = umbra::app::parse_int("nodes", nodes);
   if (!constraints.empty()) b.constraints = umbra::app::parse_int("constraints", constraints);
@@ -182,6 +234,19 @@ BenchConfig parse(int argc, char** argv, bool* help) {
   if (!seed.empty()) b.seed = umbra::app::parse_int("seed", seed);
   if (!outliers.empty()) b.outlier_fraction = umbra::app::parse_number("outlier-fraction", outliers);
   if (!cauchy.empty()) b.cauchy_scale = umbra::app::parse_number("cauchy-scale", cauchy);
+  if (graph == "loop")
+    b.graph = GraphKind::kLoop;
+  else if (graph != "lawnmower")
+    throw umbra::app::UsageError("option --graph: expected lawnmower or loop, got '" + graph + "'");
+  if (!lap_nodes.empty()) b.lap_nodes = umbra::app::parse_int("lap-nodes", lap_nodes);
+  if (!closure_every.empty()) b.closure_every = umbra::app::parse_int("closure-every", closure_every);
+  for (std::size_t from = 0; from < sizes.size();) {
+    const std::size_t comma = std::min(sizes.find(',', from), sizes.size());
+    b.sizes.push_back(umbra::app::parse_int("sizes", sizes.substr(from, comma - from)));
+    if (b.sizes.back() < 2) throw umbra::app::UsageError("--sizes: every size must be >= 2");
+    from = comma + 1;
+  }
+  if (b.lap_nodes < 3 || b.closure_every < 1) throw umbra::app::UsageError("--lap-nodes must be >= 3, --closure-every >= 1");
   if (b.nodes < 2 || b.repeats < 1 || b.constraints < 0)
     throw umbra::app::UsageError("--nodes must be >= 2, --repeats >= 1, --constraints >= 0");
   b.optimizer.cholesky = parse_method(method);
@@ -204,10 +269,67 @@ long peak_rss_kib() {
   return usage.ru_maxrss;  // KiB on Linux
 }
 
+/// Medians over the repeats of each part of optimize(), ms of CPU time (OptimizationTimes;
+/// rounds: per round), and the wall time of the whole call.
+struct PartTimes {
+  std::vector<double> setup, analyze, build, factorize, solve, covariance, evaluate, total, wall, reused_total;
+};
+
+std::string ms(const std::vector<double>& v, double per = 1.0) {
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(median(v) * 1e3 / per < 10 ? 2 : 1) << median(v) * 1e3 / per;
+  return text.str();
+}
+
+void table_row(BenchConfig b, int nodes) {
+  b.nodes = nodes;
+  if (b.graph == GraphKind::kLawnmower) b.constraints = b.odometry_span * nodes + nodes / 10;
+  std::vector<Pose2> truth;
+  std::vector<int> outliers;
+  const opt::PoseGraph graph = build_graph(b, &truth, &outliers);
+  PartTimes t;
+  opt::OptimizationResult last;
+  for (int k = 0; k < b.repeats; ++k) {
+    opt::PoseOptimizer optimizer;
+    const auto wall_start = std::chrono::steady_clock::now();
+    last = optimizer.optimize(graph, b.optimizer);
+    t.wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+    if (!last.ok()) throw std::runtime_error(std::string("optimisation failed: ") + last.message);
+    const opt::OptimizationTimes& x = last.times;
+    const double rounds = std::max(1, last.rounds);
+    t.setup.push_back(x.setup_s), t.analyze.push_back(x.analyze_s), t.build.push_back(x.build_s / (rounds + 1));
+    t.factorize.push_back(x.factorize_s / rounds), t.solve.push_back(x.solve_s / rounds);
+    t.covariance.push_back(x.covariance_s), t.evaluate.push_back(x.evaluate_s), t.total.push_back(x.total_s);
+    if (b.reuse) {
+      const opt::OptimizationResult again = optimizer.optimize(graph, b.optimizer);
+      if (!again.analysis_reused) throw std::runtime_error("the second call did not reuse the analysis");
+      t.reused_total.push_back(again.times.total_s);
+    }
+  }
+  std::cout << "| " << nodes << " | " << graph.relative.size() << " | " << std::setprecision(3)
+            << last.solver.factor_nonzeros / 1e6 << " | " << last.rounds << " | " << ms(t.setup) << " | "
+            << ms(t.analyze) << " | " << ms(t.build) << " | " << ms(t.factorize) << " | " << ms(t.solve) << " | "
+            << ms(t.covariance) << " | " << ms(t.evaluate) << " | " << ms(t.total) << " | " << ms(t.wall) << " | "
+            << (b.reuse ? ms(t.reused_total) : "-") << " | " << std::setprecision(4)
+            << rms_error_m(last.poses, truth) << " | " << peak_rss_kib() / 1024 << " |" << std::endl;
+}
+
+void table(const BenchConfig& b) {
+  std::cout << "graph " << (b.graph == GraphKind::kLoop ? "loop" : "lawnmower") << ", median of " << b.repeats
+            << " runs, CPU time (OptimizationTimes); build, factorise and solve per round (build: rounds + 1 "
+               "linearisations)\n\n"
+            << "| poses | relative constraints | nnz(L) [M] | rounds | setup [ms] | analyse [ms] | build [ms] | "
+               "factorise [ms] | solve [ms] | covariances [ms] | evaluate [ms] | whole call [ms] | its wall time [ms] | "
+               "again, analysis reused [ms] | RMS error [m] | peak RSS [MiB] |\n"
+            << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|" << std::endl;
+  for (int n : b.sizes) table_row(b, n);
+}
+
 int run(int argc, char** argv) {
   bool help = false;
   const BenchConfig b = parse(argc, argv, &help);
   if (help) return 0;
+  if (!b.sizes.empty()) return table(b), 0;
   std::vector<Pose2> truth;
   std::vector<int> outliers;
   const opt::PoseGraph graph = build_graph(b, &truth, &outliers);
