@@ -5,7 +5,9 @@ by build/bin/simulate and mapped by build/bin/mapper (sensor config
 config/sensors/simulated-lms291.yaml) under /usr/bin/time, pinned to one core; the map
 frames scored by build/bin/evaluate against the drive's ground truth (no alignment).
 Prints one markdown table: laps, path, map frames, mapper wall time, peak memory, map
-RMSE and the mapper's own per-stage times (its summary's `time` line).
+RMSE and the mapper's own per-stage times (its summary's `time` line). The mapper's CPU
+time (user + system) is printed next to its wall time: on a shared machine it is the
+figure that does not grow with the other programs' load.
 
   tools/scripts/scaling.py                       # 1.15, 3.15 and 10.15 laps
   tools/scripts/scaling.py --laps 1.15,3.15 --bin ../main/build/bin
@@ -85,7 +87,8 @@ def timed(cmd, log, timeout_s=None, pin=True):
     with open(log, "a") as f:
         f.write("$ " + " ".join(cmd) + "\n" + out + err + "\n")
     peak = re.search(r"Maximum resident set size \(kbytes\): (\d+)", err)
-    return {"wall_s": wall, "peak_mb": int(peak.group(1)) / 1024.0 if peak else float("nan"),
+    cpu = sum(float(v) for v in re.findall(r"(?:User|System) time \(seconds\): ([0-9.]+)", err))
+    return {"wall_s": wall, "cpu_s": cpu, "peak_mb": int(peak.group(1)) / 1024.0 if peak else float("nan"),
             "returncode": proc.returncode, "stderr": err, "stdout": out, "timed_out": timed_out}
 
 
@@ -148,7 +151,7 @@ def run_case(a, base, laps, lap_length_m, original_length_m, log):
            prefix + "-map-frames.csv", "--no-picture", "--config", SENSOR]
     print("scaling.py: %g laps, %.1f km, mapping ..." % (laps, sim["path_m"] / 1000), file=sys.stderr, flush=True)
     r = timed(cmd, log, timeout_s=a.timeout_min * 60 if a.timeout_min > 0 else None)
-    row = dict(sim, laps=laps, wall_s=r["wall_s"], peak_mb=r["peak_mb"], timed_out=r["timed_out"],
+    row = dict(sim, laps=laps, wall_s=r["wall_s"], cpu_s=r["cpu_s"], peak_mb=r["peak_mb"], timed_out=r["timed_out"],
                ok=r["returncode"] == 0 and not r["timed_out"])
     err = r["stderr"]
     row["frames"] = summary_value(err, r"^\s*frames\s+(\d+) map frames", int)
@@ -173,7 +176,7 @@ def table(rows, timeout_min):
     stages = []
     for r in rows:
         stages += [s for s in r["stages"] if s not in stages and s != "total"]
-    head = ["laps", "path [km]", "scans", "map frames", "mapper wall [s]", "peak memory [MB]", "map RMSE [m]",
+    head = ["laps", "path [km]", "scans", "map frames", "mapper wall [s]", "mapper CPU [s]", "peak memory [MB]", "map RMSE [m]",
             "incremental solves", "loops kept/tried"] + ["%s [s]" % s for s in stages]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
@@ -184,7 +187,7 @@ def table(rows, timeout_min):
         else:
             wall = fmt(r["wall_s"])
         cells = ["%g" % r["laps"], fmt(r["path_m"] / 1000, 2), str(r["scans"]), str(r["frames"] or "-"), wall,
-                 fmt(r["peak_mb"], 0), fmt(r.get("rmse_m"), 3), str(r["incremental_solves"] or "-"), r["loops"] or "-"]
+                 fmt(r["cpu_s"]), fmt(r["peak_mb"], 0), fmt(r.get("rmse_m"), 3), str(r["incremental_solves"] or "-"), r["loops"] or "-"]
         cells += [fmt(r["stages"].get(s), 2) for s in stages]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
