@@ -299,6 +299,10 @@ optimizer:
   convergence_heading_rad: 1e-08
   # marginal covariance of every map frame (true | false)
   compute_covariances: true
+  # CHOLMOD factorisation kind (auto: supernodal when the factor is dense) (simplicial | supernodal | auto)
+  cholesky: simplicial
+  # fill-reducing ordering of the poses (auto: AMD, METIS when AMD fills badly) (auto | amd | metis | nesdis)
+  ordering: auto
 
 self_check:
   # frames up to this many apart are neighbours [frames] ([1.0, 20.0])

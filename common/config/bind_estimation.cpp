@@ -112,6 +112,22 @@ void bind(ParamSet& p, const std::string& prefix, optimization::OptimizerConfig&
         "converged when no pose moves more than this in a round ...");
   p.add(k + "convergence_heading_rad", &c.convergence_heading_rad, {1e-14, 1.0}, "rad", "... nor turns more than this");
   p.add(k + "compute_covariances", &c.compute_covariances, "marginal covariance of every map frame");
+  p.add_custom(
+      k + "cholesky", [&c] { return std::string(optimization::to_string(c.cholesky)); },
+      [&c](const std::string& text) -> std::string {
+        return optimization::parse_cholesky_method(text, &c.cholesky)
+                   ? ""
+                   : "'" + text + "' is not one of simplicial | supernodal | auto";
+      },
+      "simplicial | supernodal | auto", "", "CHOLMOD factorisation kind (auto: supernodal when the factor is dense)");
+  p.add_custom(
+      k + "ordering", [&c] { return std::string(optimization::to_string(c.ordering)); },
+      [&c](const std::string& text) -> std::string {
+        return optimization::parse_cholesky_ordering(text, &c.ordering)
+                   ? ""
+                   : "'" + text + "' is not one of auto | amd | metis | nesdis";
+      },
+      "auto | amd | metis | nesdis", "", "fill-reducing ordering of the poses (auto: AMD, METIS when AMD fills badly)");
 }
 
 void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig& c) {

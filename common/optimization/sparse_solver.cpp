@@ -192,6 +192,45 @@ BlockFactor extract_blocks(const cholmod_factor* l) {
 
 }  // namespace
 
+const char* to_string(CholeskyMethod method) {
+  switch (method) {
+    case CholeskyMethod::kSimplicial:
+      return "simplicial";
+    case CholeskyMethod::kSupernodal:
+      return "supernodal";
+    case CholeskyMethod::kAuto:
+      break;
+  }
+  return "auto";
+}
+
+const char* to_string(CholeskyOrdering ordering) {
+  switch (ordering) {
+    case CholeskyOrdering::kAmd:
+      return "amd";
+    case CholeskyOrdering::kMetis:
+      return "metis";
+    case CholeskyOrdering::kNesdis:
+      return "nesdis";
+    case CholeskyOrdering::kAuto:
+      break;
+  }
+  return "auto";
+}
+
+bool parse_cholesky_method(const std::string& text, CholeskyMethod* out) {
+  for (CholeskyMethod m : {CholeskyMethod::kAuto, CholeskyMethod::kSimplicial, CholeskyMethod::kSupernodal})
+    if (text == to_string(m)) return *out = m, true;
+  return false;
+}
+
+bool parse_cholesky_ordering(const std::string& text, CholeskyOrdering* out) {
+  for (CholeskyOrdering o :
+       {CholeskyOrdering::kAuto, CholeskyOrdering::kAmd, CholeskyOrdering::kMetis, CholeskyOrdering::kNesdis})
+    if (text == to_string(o)) return *out = o, true;
+  return false;
+}
+
 struct SparseCholesky::Impl {
   explicit Impl(const SolverOptions& o)
       : common(o.method), options(o), matrix(nullptr, {common.get()}), factor(nullptr, {common.get()}) {}

@@ -18,6 +18,13 @@ enum class CholeskyMethod { kAuto, kSimplicial, kSupernodal };
 /// three variables of a pose stay together). kAuto: AMD, and METIS when AMD fills badly.
 enum class CholeskyOrdering { kAuto, kAmd, kMetis, kNesdis };
 
+/// Names for configuration files: "auto", "simplicial", "supernodal"; "auto", "amd",
+/// "metis", "nesdis". parse_* return false (and leave `*out` alone) for any other text.
+const char* to_string(CholeskyMethod method);
+const char* to_string(CholeskyOrdering ordering);
+bool parse_cholesky_method(const std::string& text, CholeskyMethod* out);
+bool parse_cholesky_ordering(const std::string& text, CholeskyOrdering* out);
+
 /// How the diagonal blocks of the inverse are computed from the factor.
 enum class MarginalMethod {
   kTakahashi,     ///< recurrence over the block pattern of L (marginals.hpp); the fast default

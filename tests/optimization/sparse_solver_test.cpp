@@ -6,6 +6,7 @@
 
 #include <Eigen/Cholesky>
 #include <random>
+#include <set>
 
 #include "optimization/block_matrix.hpp"
 #include "optimization/marginals.hpp"
@@ -189,6 +190,81 @@ TEST(SparseCholesky, FactorizeBeforeAnalyzeFails) {
   m.add_diagonal(0, Eigen::Matrix3d::Identity());
   SparseCholesky solver;
   EXPECT_EQ(solver.factorize(m).status, FactorStatus::kFailed);
+}
+
+}  // namespace
+}  // namespace umbra::optimization
+
+namespace umbra::optimization {
+namespace {
+
+// The same system assembled with its blocks renumbered in elimination order and
+// factorised as it is gives the solution and inverse blocks of analyze() on the original.
+TEST(SparseCholesky, MatrixAssembledInEliminationOrderSolvesTheSameSystem) {
+  std::mt19937 rng(5);
+  const int blocks = 60;
+  const auto pairs = ring_with_chords(blocks);
+  const RandomSystem s = random_system(blocks, pairs, &rng);
+  SparseCholesky permuting;
+  ASSERT_TRUE(permuting.analyze(s.sparse).ok());
+  ASSERT_TRUE(permuting.factorize(s.sparse).ok());
+  SparseCholesky ordered;
+  std::vector<int> order;
+  ASSERT_TRUE(ordered.block_ordering(s.sparse, &order).ok());
+  ASSERT_EQ(order.size(), static_cast<std::size_t>(blocks));
+  std::vector<int> position(blocks, -1);
+  for (int k = 0; k < blocks; ++k) position[order[k]] = k;
+  for (int p : position) ASSERT_GE(p, 0) << "not a permutation";
+  EXPECT_FALSE(order == [&] {  // a ring with chords is not left in natural order
+    std::vector<int> natural(blocks);
+    for (int k = 0; k < blocks; ++k) natural[k] = k;
+    return natural;
+  }());
+  std::vector<std::pair<int, int>> renumbered;
+  for (const auto& [a, b] : pairs) renumbered.emplace_back(position[a], position[b]);
+  SymmetricBlockMatrix m(blocks, renumbered);
+  const Eigen::MatrixXd dense = s.sparse.to_dense();
+  for (int a = 0; a < blocks; ++a) m.add_diagonal(position[a], dense.block<3, 3>(3 * a, 3 * a));
+  std::set<std::pair<int, int>> linked;  // each pair once (ring_with_chords repeats one)
+  for (const auto& [a, b] : pairs) linked.emplace(std::min(a, b), std::max(a, b));
+  for (const auto& [a, b] : linked)
+    m.add_off_diagonal(m.find_slot(position[a], position[b]), position[a], dense.block<3, 3>(3 * a, 3 * b));
+  ASSERT_TRUE(ordered.analyze_in_given_order(m).ok());
+  ASSERT_TRUE(ordered.factorize(m).ok());
+  EXPECT_TRUE(ordered.stats().block_aligned);
+  EXPECT_DOUBLE_EQ(ordered.stats().factor_nonzeros, permuting.stats().factor_nonzeros);
+  const Eigen::VectorXd b = Eigen::VectorXd::Random(3 * blocks);
+  Eigen::VectorXd pb(3 * blocks), x, px;
+  for (int a = 0; a < blocks; ++a) pb.segment<3>(3 * position[a]) = b.segment<3>(3 * a);
+  ASSERT_TRUE(permuting.solve(b, &x).ok());
+  ASSERT_TRUE(ordered.solve(pb, &px).ok());
+  std::vector<Eigen::Matrix3d> inv, pinv;
+  ASSERT_TRUE(permuting.inverse_diagonal_blocks(&inv).ok());
+  ASSERT_TRUE(ordered.inverse_diagonal_blocks(&pinv).ok());
+  for (int a = 0; a < blocks; ++a) {
+    EXPECT_LT((px.segment<3>(3 * position[a]) - x.segment<3>(3 * a)).norm(), 1e-12 * x.norm()) << a;
+    EXPECT_LT((pinv[position[a]] - inv[a]).cwiseAbs().maxCoeff(), 1e-12 * inv[a].cwiseAbs().maxCoeff()) << a;
+  }
+}
+
+TEST(SolverOptionNames, RoundTripAndRejectUnknownNames) {
+  for (CholeskyMethod m : {CholeskyMethod::kAuto, CholeskyMethod::kSimplicial, CholeskyMethod::kSupernodal}) {
+    CholeskyMethod parsed = m == CholeskyMethod::kAuto ? CholeskyMethod::kSimplicial : CholeskyMethod::kAuto;
+    EXPECT_TRUE(parse_cholesky_method(to_string(m), &parsed)) << to_string(m);
+    EXPECT_EQ(parsed, m);
+  }
+  for (CholeskyOrdering o :
+       {CholeskyOrdering::kAuto, CholeskyOrdering::kAmd, CholeskyOrdering::kMetis, CholeskyOrdering::kNesdis}) {
+    CholeskyOrdering parsed = o == CholeskyOrdering::kAuto ? CholeskyOrdering::kAmd : CholeskyOrdering::kAuto;
+    EXPECT_TRUE(parse_cholesky_ordering(to_string(o), &parsed)) << to_string(o);
+    EXPECT_EQ(parsed, o);
+  }
+  CholeskyMethod method = CholeskyMethod::kSupernodal;
+  EXPECT_FALSE(parse_cholesky_method("Simplicial", &method));
+  EXPECT_EQ(method, CholeskyMethod::kSupernodal);
+  CholeskyOrdering ordering = CholeskyOrdering::kMetis;
+  EXPECT_FALSE(parse_cholesky_ordering("colamd", &ordering));
+  EXPECT_EQ(ordering, CholeskyOrdering::kMetis);
 }
 
 }  // namespace
