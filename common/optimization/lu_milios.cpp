@@ -199,13 +199,13 @@ std::vector<int> renumber(const std::vector<int>& block_of_node, const std::vect
   return out;
 }
 
-/// A new solver and the fill-reducing order of the blocks of `natural` (the system in
+/// A new solver and the fill-reducing order of the blocks of `natural` (the pattern in
 /// node order) in `*state`.
-FactorReport new_ordering(const NormalEquations& natural, const SolverOptions& options, SolverState* state) {
+FactorReport new_ordering(const SymmetricBlockMatrix& natural, const SolverOptions& options, SolverState* state) {
   state->solver = std::make_unique<SparseCholesky>(options);
   state->options = options;
   std::vector<int> order;
-  const FactorReport r = state->solver->block_ordering(natural.matrix(), &order);
+  const FactorReport r = state->solver->block_ordering(natural, &order);
   if (!r.ok()) return state->solver.reset(), r;
   state->position_of_block.assign(order.size(), -1);
   for (std::size_t k = 0; k < order.size(); ++k)
@@ -249,7 +249,7 @@ OptimizationResult optimize_with(const PoseGraph& graph, const OptimizerConfig& 
     if (!reuse) {
       FactorReport ordered;
       {
-        const NormalEquations natural(graph, block_of_node);
+        const SymmetricBlockMatrix natural = normal_matrix_pattern(graph, block_of_node);
         const CpuTimer timer(&result.times.analyze_s);
         ordered = new_ordering(natural, options, state);
       }

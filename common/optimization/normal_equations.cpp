@@ -38,6 +38,10 @@ std::vector<int> number_free_nodes(const std::vector<bool>& fixed, int* num_bloc
   return block;
 }
 
+SymmetricBlockMatrix normal_matrix_pattern(const PoseGraph& graph, const std::vector<int>& block_of_node) {
+  return SymmetricBlockMatrix(count_blocks(block_of_node), off_diagonal_pairs(graph, block_of_node));
+}
+
 NormalEquations::NormalEquations(const PoseGraph& graph, std::vector<int> block_of_node)
     : graph_(graph),
       block_of_node_(std::move(block_of_node)),

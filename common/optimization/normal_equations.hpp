@@ -66,4 +66,8 @@ class NormalEquations {
 /// Block index per node (-1 for fixed ones), free nodes numbered in node order.
 std::vector<int> number_free_nodes(const std::vector<bool>& fixed, int* num_blocks);
 
+/// The pattern of the normal matrix NormalEquations(graph, block_of_node) builds, values
+/// zero (for choosing an ordering before assembling anything).
+SymmetricBlockMatrix normal_matrix_pattern(const PoseGraph& graph, const std::vector<int>& block_of_node);
+
 }  // namespace umbra::optimization
