@@ -18,6 +18,13 @@ enum class CholeskyMethod { kAuto, kSimplicial, kSupernodal };
 /// three variables of a pose stay together). kAuto: AMD, and METIS when AMD fills badly.
 enum class CholeskyOrdering { kAuto, kAmd, kMetis, kNesdis };
 
+/// Names for configuration files: "auto", "simplicial", "supernodal"; "auto", "amd",
+/// "metis", "nesdis". parse_* return false (and leave `*out` alone) for any other text.
+const char* to_string(CholeskyMethod method);
+const char* to_string(CholeskyOrdering ordering);
+bool parse_cholesky_method(const std::string& text, CholeskyMethod* out);
+bool parse_cholesky_ordering(const std::string& text, CholeskyOrdering* out);
+
 /// How the diagonal blocks of the inverse are computed from the factor.
 enum class MarginalMethod {
   kTakahashi,     ///< recurrence over the block pattern of L (marginals.hpp); the fast default
@@ -60,8 +67,19 @@ class SparseCholesky {
   SparseCholesky& operator=(const SparseCholesky&) = delete;
 
   /// Fill-reducing ordering of the block pattern of `m`, expanded to its variables, and the
-  /// symbolic analysis; once, before any factorize().
+  /// symbolic analysis; once, before any factorize(). CHOLMOD then permutes (two
+  /// transposes of A) at every factorisation.
   FactorReport analyze(const SymmetricBlockMatrix& m);
+  /// The fill-reducing ordering analyze() would use, as blocks: `(*order)[k]` is the block
+  /// of `m` eliminated k-th.
+  FactorReport block_ordering(const SymmetricBlockMatrix& m, std::vector<int>* order);
+  /// Symbolic analysis of a matrix already assembled in elimination order (blocks
+  /// renumbered by block_ordering()): the natural ordering, so that factorize() hands
+  /// the matrix to CHOLMOD as it is, without permuting it.
+  FactorReport analyze_in_given_order(const SymmetricBlockMatrix& m);
+  /// True when analyze() has run on a matrix with exactly the pattern of `m` (then
+  /// factorize(m) may follow without a new analysis).
+  bool analysed_pattern_equals(const SymmetricBlockMatrix& m) const;
   /// Numeric factorisation A = L L^T (fill-reducing permutation) of the values of `m`,
   /// which must have the analysed pattern.
   FactorReport factorize(const SymmetricBlockMatrix& m);
@@ -78,6 +96,7 @@ class SparseCholesky {
   SolverStats stats() const;
 
  private:
+  FactorReport analyze_with(const SymmetricBlockMatrix& m, bool natural);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
