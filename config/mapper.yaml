@@ -178,6 +178,8 @@ network:
     long_sigma_rotation_deg: 0.5
     # ... growing with the path [deg/m] ([0.0, 10.0])
     long_sigma_rotation_deg_per_m: 0.02
+    # after a frame that left no link (a ghost), register with the previous frame only (true | false)
+    light_revisits: true
     # sequential matches explaining less of the scan are not used ([0.0, 1.0])
     min_inlier_ratio: 0.3
   loops:
@@ -213,6 +215,14 @@ network:
     min_inlier_ratio: 0.5
     # re-optimise the network when a closure corrects a frame by more than this [m] ([0.0, 100.0])
     reoptimise_correction_m: 0.2
+    # ... solving the last this many frames, the others held (0: the whole network) [frames] ([0.0, 1e+08])
+    local_solve_frames: 50
+    # closures onto map frames no pass revisited solve the whole network, at most once per this travel ... [m] ([0.0, 1e+09])
+    global_solve_spacing_m: 25.0
+    # ... or once per this travel per frame in the network (constant solve cost per metre) [m/frame] ([0.0, 1e+06])
+    global_solve_spacing_per_frame_m: 0.02
+    # a frame with a small closure takes the pose the closure gives it (true | false)
+    snap_to_closures: false
     # above this prediction sigma a correlative search seeds the loop match [m] ([0.0, 1000.0])
     correlative_above_sigma_m: 0.3
     # ICP prediction sigma after the correlative search [m] ([0.001, 100.0])
@@ -242,6 +252,15 @@ network:
     group_tolerance_m: 0.5
     # ... and this [deg] ([0.0, 180.0])
     group_tolerance_deg: 2.0
+  budget:
+    # a frame that only revisits a map frame's place is no map frame itself (true | false)
+    enabled: true
+    # a loop closure this close to a map frame ... [m] ([0.0, 100.0])
+    radius_m: 2.5
+    # ... and this close in heading is a revisit [deg] ([0.0, 180.0])
+    heading_deg: 30.0
+    # revisits of map frames that had this many already leave no link in the network [passes] ([0.0, 1e+06])
+    visits_per_frame: 2
   dense:
     # register every remaining overlapping pair before the final solve (true | false)
     enabled: true
