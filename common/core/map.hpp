@@ -23,6 +23,8 @@ struct MapFrame {
   Pose2 pose;                                                 ///< robot pose in the map frame
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();  ///< of (x, y, heading): m^2, m rad, rad^2
   ScanPoints scan;                                            ///< robot frame
+  /// The drive the frame came from (0-based, Map::drives); maps of one drive: 0.
+  std::uint32_t drive = 0;
 };
 
 struct Map {
@@ -36,6 +38,9 @@ struct Map {
   /// How good the map is by its own evidence (no ground truth); absent in maps
   /// written before the check existed (the file's optional QUAL section).
   std::optional<MapSelfCheck> self_check;
+  /// A label per drive (the mapper's --log files) in a map made from several drives,
+  /// the frames of drive d grouped together in time order; empty for one drive.
+  std::vector<std::string> drives;
 };
 
 }  // namespace umbra

@@ -146,11 +146,15 @@ MapCheck check_provenance(const std::vector<std::pair<std::string, std::string>>
 MapCheck FrameSequenceCheck::add(const MapFrame& f, std::size_t index) {
   const auto [it, inserted] = index_of_id_.emplace(f.id, index);
   if (!inserted) return problem("id", std::to_string(f.id) + " is already used by frame " + std::to_string(it->second));
-  if (any_ && !(f.timestamp_s > last_timestamp_s_))
+  if (any_ && f.drive < last_drive_)
+    return problem("drive", std::to_string(f.drive) + " after drive " + std::to_string(last_drive_) +
+                                ": each drive's frames must be together, drives in increasing order");
+  if (any_ && f.drive == last_drive_ && !(f.timestamp_s > last_timestamp_s_))
     return problem("timestamp_s", num(f.timestamp_s) + " s does not increase (previous frame: " +
                                       num(last_timestamp_s_) + " s)");
   any_ = true;
   last_timestamp_s_ = f.timestamp_s;
+  last_drive_ = f.drive;
   return std::nullopt;
 }
 

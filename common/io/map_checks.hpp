@@ -38,7 +38,8 @@ MapCheck check_covariance(const Eigen::Matrix3d& covariance);
 MapCheck check_provenance(const std::vector<std::pair<std::string, std::string>>& provenance);
 bool valid_utf8(const std::string& text);
 
-/// Frames in order: ids unique, timestamps strictly increasing.
+/// Frames in order: ids unique, each drive's frames together (drives in increasing order),
+/// timestamps strictly increasing within a drive.
 class FrameSequenceCheck {
  public:
   MapCheck add(const MapFrame& frame, std::size_t index);
@@ -46,6 +47,7 @@ class FrameSequenceCheck {
  private:
   std::unordered_map<std::uint32_t, std::size_t> index_of_id_;
   double last_timestamp_s_ = 0.0;
+  std::uint32_t last_drive_ = 0;
   bool any_ = false;
 };
 

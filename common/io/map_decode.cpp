@@ -112,6 +112,9 @@ class Decoder {
   /// found before the frames (inside them, the frame is the better answer).
   std::string overclaim_;
   bool seen_head_ = false, seen_provenance_ = false, seen_frames_ = false, seen_self_check_ = false;
+  bool seen_drives_ = false;
+  std::vector<std::uint32_t> drive_of_frame_;  ///< from DRIV (version 2), else every frame drive 0
+  void parse_drives(const Section& s, const std::vector<std::uint8_t>& p);
 };
 
 void Decoder::require(std::uint64_t bytes, const std::string& where) const {
@@ -129,7 +132,7 @@ void Decoder::read(std::uint8_t* out, std::size_t bytes, const std::string& wher
 }
 
 void Decoder::read_magic() {
-  const std::string expected = std::string(kMagicPrefix) + std::to_string(kMapFormatVersion);
+  const std::string expected = std::string(kMagicPrefix) + std::to_string(kMinMapFormatVersion);
   if (src_.size() == 0) fail("magic", "empty file: not a umbra map");
   std::uint8_t buf[kMaxMagicLineBytes];
   const std::size_t got = static_cast<std::size_t>(std::min<std::uint64_t>(src_.size(), kMaxMagicLineBytes));
@@ -148,9 +151,10 @@ void Decoder::read_magic() {
   if (digits.empty() || r.ec != std::errc() || r.ptr != digits.data() + digits.size())
     fail("magic", "malformed magic line \"" + printable(buf, static_cast<std::size_t>(end - buf)) + "\"");
   info_.format_version = version;
-  if (version != kMapFormatVersion)
-    fail("format version", "the file is format version " + n(version) + "; this build reads version " +
-                               n(kMapFormatVersion) + (version > kMapFormatVersion ? " (written by a newer umbra)" : ""));
+  if (version < kMinMapFormatVersion || version > kMapFormatVersion)
+    fail("format version", "the file is format version " + n(version) + "; this build reads versions " +
+                               n(kMinMapFormatVersion) + " to " + n(kMapFormatVersion) +
+                               (version > kMapFormatVersion ? " (written by a newer umbra)" : ""));
   const std::size_t line = static_cast<std::size_t>(end - buf) + 1;
   src_.seek(line);
   file_crc_ = crc32(0, buf, line);
@@ -314,6 +318,7 @@ MapFrame Decoder::parse_frame(const std::string& where, std::size_t index) const
     fail(where, "claims " + n(count) + " points, its record has room for " +
                     n((body_.size() - kFrameFixedBytes) / kBytesPerPoint));
   f.timestamp_s = get_f64(b + 8);
+  if (!drive_of_frame_.empty()) f.drive = drive_of_frame_[index];
   f.pose = Pose2(get_f64(b + 16), get_f64(b + 24), get_f64(b + 32));
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) f.covariance(r, c) = get_f64(b + 40 + 8 * (3 * r + c));
@@ -327,6 +332,18 @@ MapFrame Decoder::parse_frame(const std::string& where, std::size_t index) const
   }
   if (auto c = check_frame(f)) fail(frame_label(index, f.id) + ", " + c->field, c->reason);
   return f;
+}
+
+void Decoder::parse_drives(const Section& s, const std::vector<std::uint8_t>& p) {
+  if (info_.format_version < 2)
+    fail("DRIV", "a version-" + n(info_.format_version) + " file has no DRIV section (drives came in version 2)");
+  if (seen_frames_) fail("DRIV", "the section at byte " + n(s.start) + " follows FRMS; it must precede it");
+  DecodedDrives d = decode_drives(p, info_.frame_count, name_);
+  info_.drive_frames.assign(d.labels.size(), 0);
+  for (std::uint32_t drive : d.drive_of_frame) ++info_.drive_frames[drive];
+  info_.drive_labels = std::move(d.labels);
+  drive_of_frame_ = std::move(d.drive_of_frame);
+  seen_drives_ = true;
 }
 
 void Decoder::parse_end(const Section& s, const std::vector<std::uint8_t>& p) {
@@ -352,9 +369,10 @@ MapInfo Decoder::run() {
     if (!seen_head_ && s.tag != kTagHead)
       fail("section at byte " + n(s.start), "the first section must be HEAD, found '" + s.name() + "'");
     const bool known = s.tag == kTagHead || s.tag == kTagProvenance || s.tag == kTagFrames || s.tag == kTagEnd ||
-                       s.tag == kTagSelfCheck;
+                       s.tag == kTagSelfCheck || s.tag == kTagDrives;
     if ((s.tag == kTagHead && seen_head_) || (s.tag == kTagProvenance && seen_provenance_) ||
-        (s.tag == kTagFrames && seen_frames_) || (s.tag == kTagSelfCheck && seen_self_check_))
+        (s.tag == kTagFrames && seen_frames_) || (s.tag == kTagSelfCheck && seen_self_check_) ||
+        (s.tag == kTagDrives && seen_drives_))
       fail(s.name(), "a second " + s.name() + " section at byte " + n(s.start));
     if (s.tag == kTagHead) {
       parse_head(read_payload(s));
@@ -363,6 +381,8 @@ MapInfo Decoder::run() {
     } else if (s.tag == kTagSelfCheck) {
       info_.self_check = decode_self_check(read_payload(s), name_);
       seen_self_check_ = true;
+    } else if (s.tag == kTagDrives) {
+      parse_drives(s, read_payload(s));
     } else if (s.tag == kTagFrames) {
       if (frames_) {
         read_frames(s);

@@ -30,6 +30,7 @@ void validate_for_writing(const Map& map) {
       reject("", {"provenance value", "'" + key + "' is longer than 4 GiB"});
   if (map.self_check)
     if (auto c = check_self_check(*map.self_check)) reject("", *c);
+  if (auto c = check_drives(map)) reject("", *c);
   detail::FrameSequenceCheck sequence;
   for (std::size_t i = 0; i < map.frames.size(); ++i) {
     const MapFrame& f = map.frames[i];
@@ -155,17 +156,25 @@ std::vector<std::uint8_t> encode_map(const Map& map) {
   validate_for_writing(map);
   std::uint64_t point_count = 0;
   for (const MapFrame& f : map.frames) point_count += f.scan.size();
-  const std::string magic = std::string(kMagicPrefix) + std::to_string(kMapFormatVersion) + "\n";
+  // One drive: version 1, byte for byte as before drives existed.
+  const bool drives = has_drives(map);
+  const std::uint32_t version = drives ? kMapFormatVersion : kMinMapFormatVersion;
+  const std::string magic = std::string(kMagicPrefix) + std::to_string(version) + "\n";
   const std::size_t prov = provenance_bytes(map), frames = frames_bytes(map);
   const std::string quality = map.self_check ? encode_self_check(*map.self_check) : std::string();
-  const std::size_t sections = map.self_check ? 5 : 4;
+  const std::vector<std::uint8_t> drive_bytes = drives ? encode_drives(map) : std::vector<std::uint8_t>();
+  const std::size_t sections = 4 + (map.self_check ? 1 : 0) + (drives ? 1 : 0);
   std::vector<std::uint8_t> out(magic.size() + sections * (kSectionHeaderBytes + kCrcBytes) + kHeadBytes + prov +
-                                quality.size() + frames + kEndBytes);
+                                quality.size() + drive_bytes.size() + frames + kEndBytes);
   Cursor c(out);
   c.raw(magic);
   put_section(c, kTagHead, kSectionCritical, kHeadBytes, [&] { put_head(c, map, point_count); });
   put_section(c, kTagProvenance, 0, prov, [&] { put_provenance(c, map); });
   if (map.self_check) put_section(c, kTagSelfCheck, 0, quality.size(), [&] { c.raw(quality); });
+  if (drives)
+    put_section(c, kTagDrives, kSectionCritical, drive_bytes.size(), [&] {
+      c.raw(std::string(drive_bytes.begin(), drive_bytes.end()));
+    });
   put_section(c, kTagFrames, kSectionCritical, frames, [&] {
     for (const MapFrame& f : map.frames) put_frame(c, f);
   });

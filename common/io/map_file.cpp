@@ -77,6 +77,7 @@ Map assemble(MapInfo&& info, std::vector<MapFrame>&& frames, MapInfo* info_out) 
   map.frames = std::move(frames);
   map.provenance = info.provenance;
   map.self_check = info.self_check;
+  map.drives = info.drive_labels;
   if (info_out) *info_out = std::move(info);
   return map;
 }

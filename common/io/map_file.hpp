@@ -17,8 +17,11 @@
 
 namespace umbra::io {
 
-/// The format version this build writes and reads.
-inline constexpr std::uint32_t kMapFormatVersion = 1;
+/// The newest format version this build writes and reads: version 2 adds the drives
+/// (DRIV section). A map of one drive is written as version 1, byte for byte as before.
+inline constexpr std::uint32_t kMapFormatVersion = 2;
+/// The oldest version this build reads.
+inline constexpr std::uint32_t kMinMapFormatVersion = 1;
 
 /// What a map file says about itself, without its frames.
 struct MapInfo {
@@ -33,6 +36,10 @@ struct MapInfo {
   std::optional<MapSelfCheck> self_check;  ///< the QUAL section, when the file has one
   /// Tags of optional sections this build does not know and skipped (newer writers).
   std::vector<std::string> skipped_sections;
+  /// The DRIV section (version 2): a label and the frame count per drive; empty for a map
+  /// of one drive.
+  std::vector<std::string> drive_labels;
+  std::vector<std::uint64_t> drive_frames;
 };
 
 /// The complete file in memory. Throws std::invalid_argument naming the frame and field

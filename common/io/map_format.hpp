@@ -30,6 +30,7 @@ inline constexpr std::uint32_t kTagProvenance = make_tag("PROV");
 inline constexpr std::uint32_t kTagFrames = make_tag("FRMS");
 inline constexpr std::uint32_t kTagEnd = make_tag("END ");
 inline constexpr std::uint32_t kTagSelfCheck = make_tag("QUAL");  ///< optional: the map's self-check
+inline constexpr std::uint32_t kTagDrives = make_tag("DRIV");  ///< version 2: the drive of every frame
 
 /// Section flag bit 0: a reader that does not know the tag must reject the file.
 inline constexpr std::uint32_t kSectionCritical = 1;
@@ -84,6 +85,18 @@ inline float get_f32(const std::uint8_t* p) {
 std::string encode_self_check(const MapSelfCheck& check);
 MapSelfCheck decode_self_check(const std::vector<std::uint8_t>& payload, const std::string& file);
 MapCheck check_self_check(const MapSelfCheck& check);
+
+/// The DRIV section (io/map_drives.cpp): the drive labels, then the drive of every frame.
+/// Written when the map has several drives (or a frame of a drive other than 0).
+bool has_drives(const Map& map);
+std::vector<std::uint8_t> encode_drives(const Map& map);
+struct DecodedDrives {
+  std::vector<std::string> labels;
+  std::vector<std::uint32_t> drive_of_frame;
+};
+DecodedDrives decode_drives(const std::vector<std::uint8_t>& payload, std::uint64_t frame_count,
+                            const std::string& file);
+MapCheck check_drives(const Map& map);
 
 /// What the decoder reads from: a file or memory, of a size known up front so that every
 /// length in the file can be checked against the bytes really there before allocating.

@@ -33,6 +33,7 @@ registration::ReferenceScan FrontEnd::local_map(const Network& network, int last
   int used = 0;
   for (int j = last; j >= 0 && used < std::max(1, config_.local_map_max_frames); --j, ++used) {
     if (j < last && network.travel(last) - network.travel(j) > config_.local_map_path_m) break;
+    if (network.frame(j).drive != network.frame(last).drive) break;  // only the same drive
     const Pose2 rel = inv * network.pose(j);
     const ScanPoints& s = network.frame(j).scan;
     for (std::size_t p = 0; p < s.size(); ++p) {
@@ -88,13 +89,26 @@ void FrontEnd::observe_spread(const Pose2& odometry, const Pose2& registered, co
   stats_.odometry_inflation = std::clamp(f, 1.0, config_.max_odometry_inflation);
 }
 
+// The first frame of a drive: no link to the previous drive's last frame (another
+// odometry frame, another time); its pose is the drive's own initial alignment.
+void FrontEnd::start_drive(int k, Network* network) {
+  network->set_travel(k, network->travel(k - 1));
+  spread_t_.clear(), spread_h_.clear();
+  stats_.odometry_inflation = 1.0;
+}
+
 double FrontEnd::add_frame(int k, bool add_odometry, Network* network) {
   const KeyFrame& fk = network->frame(k);
+  if (fk.drive != network->frame(k - 1).drive) {
+    start_drive(k, network);
+    return 0.0;
+  }
   const filter::MotionNoiseConfig noise = inflated_noise();
   bool have_previous = false;
   Pose2 previous_step;
   for (int j = k - 1; j >= std::max(0, k - config_.neighbours); --j) {
     const KeyFrame& fj = network->frame(j);
+    if (fj.drive != fk.drive) break;
     const registration::IcpPrior prior = odometry_prior(fj.odometry, fk.odometry, noise);
     ++stats_.sequential.tried;
     const bool local = j == k - 1 && config_.local_map_path_m > 0.0;
@@ -128,6 +142,7 @@ void FrontEnd::add_long_links(int k, Network* network) {
   for (int gap : config_.long_gaps) {
     const int j = k - gap;
     if (gap <= config_.neighbours || j < 0) continue;
+    if (network->frame(j).drive != network->frame(k).drive) break;
     const double path = network->travel(k) - network->travel(j);
     if (path > config_.max_long_link_m) break;
     registration::IcpPrior prior;

@@ -66,11 +66,13 @@ class FrontEnd {
 
   /// Registers frame k (k >= 1) with its predecessors, adds the links and the odometry
   /// constraint to the network, and dead-reckons frame k's estimate from frame k-1.
-  /// Returns the length of the step.
+  /// Returns the length of the step. The first frame of a drive (KeyFrame::drive) starts
+  /// afresh: no links, its estimate left as it is, step 0.
   double add_frame(int k, bool add_odometry, Network* network);
   const FrontEndStats& stats() const { return stats_; }
 
  private:
+  void start_drive(int k, Network* network);
   registration::ReferenceScan local_map(const Network& network, int last) const;
   void add_long_links(int k, Network* network);
   bool fallback(const registration::ReferenceScan& reference, int j, int k, const registration::IcpPrior& prior,

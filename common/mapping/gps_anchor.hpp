@@ -27,6 +27,7 @@ struct GpsObservation {
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();     ///< map frame east, north
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();  ///< m^2
   Pose2 odometry;  ///< robot pose in the odometry frame at the fix's time
+  int drive = 0;   ///< the drive (KeyFrame::drive) whose odometry this is
 };
 
 struct GpsAnchorConfig {

@@ -13,6 +13,9 @@ struct KeyFrame {
   double timestamp_s = 0.0;
   Pose2 odometry;  ///< robot pose in the odometry frame at the scan
   ScanPoints scan;  ///< robot frame
+  /// Which drive (0-based, the mapper's --log order) the frame came from. A map of several
+  /// drives holds each drive's frames together, in time order within the drive.
+  int drive = 0;
 };
 
 struct FrameSelectionConfig {

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/order_statistics.hpp"
+#include "mapping/drives.hpp"
 
 namespace umbra::mapping {
 namespace {
@@ -14,10 +15,11 @@ using Clock = std::chrono::steady_clock;
 
 class Builder {
  public:
-  Builder(const std::vector<KeyFrame>& frames, const std::vector<GpsObservation>& gps, const MappingConfig& config,
+  Builder(const std::vector<KeyFrame>& frames, const std::vector<GpsObservation>& gps,
+          const std::vector<FramePrior>& priors, int drives, const MappingConfig& config,
           const ProgressCallback& progress)
       : result_(), network_(frames), gps_(reject_gps_outliers(gps, config.gps, &result_.gps_outliers)),
-        config_(config), progress_(progress),
+        priors_(priors), drives_(drives), config_(config), progress_(progress),
         front_(config.sequential, config.odometry_noise, config.icp, config.loops.correlative,
                config.icp_covariance_scale),
         loops_(config.loops, config.dense, config.icp, config.icp_covariance_scale) {}
@@ -26,6 +28,9 @@ class Builder {
 
  private:
   void initialise();
+  /// The drives' connectivity without GPS; false (and the message) when a part of the
+  /// network has neither GPS nor pose priors to hold it.
+  bool check_drives();
   void build_network();
   void calibrate();
   std::size_t drop_outliers(const std::vector<double>& mahalanobis);
@@ -44,6 +49,8 @@ class Builder {
   MappingResult result_;  // before gps_, whose initialiser fills its outlier count
   Network network_;
   const std::vector<GpsObservation> gps_;
+  const std::vector<FramePrior>& priors_;
+  const int drives_;
   const MappingConfig& config_;
   const ProgressCallback& progress_;
   FrontEnd front_;
@@ -53,22 +60,36 @@ class Builder {
   std::size_t gps_seen_ = 0;
 };
 
+// Section 3.3, per drive: each drive's odometry aligned by its own entry window.
 void Builder::initialise() {
-  Pose2 odometry_to_map;  // identity: the odometry frame when there is no GPS
-  const auto windows = split_windows(gps_, config_.gps.window_gap_s);
-  if (!windows.empty()) {
-    result_.initial_alignment = align_odometry(gps_, windows.front(), config_.gps);
-    if (result_.initial_alignment.ok) {
-      odometry_to_map = result_.initial_alignment.odometry_to_map;
-    } else {
-      // Too short a window for a heading: place the first fix, keep the odometry heading.
-      const auto& g = gps_[windows.front().begin];
-      const Eigen::Vector2d a = g.odometry.transform(config_.gps.antenna_in_robot_m);
-      odometry_to_map = Pose2(g.position_m.x() - a.x(), g.position_m.y() - a.y(), 0.0);
-    }
+  std::vector<Pose2> odometry_to_map(static_cast<std::size_t>(drives_));  // identity without GPS
+  for (int d = 0; d < drives_; ++d) {
+    const DriveAlignment a = align_drive(gps_, d, config_.gps);
+    odometry_to_map[static_cast<std::size_t>(d)] = a.odometry_to_map;
+    result_.drive_alignments.push_back(a.fit);
+    if (d == 0) result_.initial_alignment = a.fit;
   }
-  for (int k = 0; k < network_.size(); ++k) network_.pose(k) = odometry_to_map * network_.frame(k).odometry;
+  for (int k = 0; k < network_.size(); ++k)
+    network_.pose(k) = odometry_to_map[static_cast<std::size_t>(network_.frame(k).drive)] * network_.frame(k).odometry;
   result_.initial_poses = network_.poses();
+}
+
+bool Builder::check_drives() {
+  if (drives_ <= 1) return true;
+  std::vector<bool> anchored(static_cast<std::size_t>(drives_), false);
+  for (const auto& g : gps_) anchored[static_cast<std::size_t>(g.drive)] = true;
+  for (const auto& p : priors_) anchored[static_cast<std::size_t>(network_.frame(p.frame).drive)] = true;
+  result_.drive_parts = drive_parts(network_.frames(), network_.links(), anchored, drives_);
+  const DriveParts& parts = result_.drive_parts;
+  if (parts.connected() || parts.all_anchored()) return true;
+  std::vector<int> lonely;
+  for (std::size_t p = 1; p < parts.parts.size(); ++p)
+    lonely.insert(lonely.end(), parts.parts[p].begin(), parts.parts[p].end());
+  std::sort(lonely.begin(), lonely.end());
+  result_.message = name_drives(lonely) + (lonely.size() == 1 ? " shares" : " share") +
+                    " no place with " + name_drives(parts.parts.front()) +
+                    " (no registration link between them) and GPS cannot place every part";
+  return false;
 }
 
 void Builder::build_network() {
@@ -96,6 +117,8 @@ optimization::OptimizationResult Builder::solve(int node_limit, Solve mode) {
   const bool robust = mode != Solve::kFinal;
   optimization::PoseGraph graph;
   for (int k = 0; k < node_limit; ++k) graph.add_node(network_.pose(k));
+  for (const auto& p : priors_)  // frames of an earlier map: they may move within their uncertainty
+    if (p.frame < node_limit) graph.add_prior(p.frame, p.pose, p.covariance);
   for (const auto& l : network_.links()) {
     if (l.from >= node_limit || l.to >= node_limit) continue;
     // Registration can be wrong (a false minimum passes every local test); odometry
@@ -189,6 +212,7 @@ MappingResult Builder::run() {
   t0 = Clock::now();
   build_network();
   time_stage("registration", t0);
+  if (!check_drives()) return result_;
 
   t0 = Clock::now();
   solve(n, Solve::kRobust);
@@ -212,6 +236,7 @@ MappingResult Builder::run() {
     result_.outliers_dropped += dropped;
     robust = solve(n, Solve::kRobust);
   }
+  if (!check_drives()) return result_;
   result_.final_solve = solve(n, Solve::kFinal);
   time_stage("optimisation", t0);
   collect_stats();
@@ -233,7 +258,28 @@ MappingResult Builder::run() {
 
 MappingResult build_map(const std::vector<KeyFrame>& frames, const std::vector<GpsObservation>& gps,
                         const MappingConfig& config, const ProgressCallback& progress) {
-  return Builder(frames, gps, config, progress).run();
+  return build_map(frames, gps, {}, config, progress);
+}
+
+MappingResult build_map(const std::vector<KeyFrame>& frames, const std::vector<GpsObservation>& gps,
+                        const std::vector<FramePrior>& priors, const MappingConfig& config,
+                        const ProgressCallback& progress) {
+  const DriveLayout layout = drive_layout(frames);
+  MappingResult bad;
+  if (!layout.ok) return bad.message = layout.message, bad;
+  const int drives = static_cast<int>(layout.spans.size());
+  for (const auto& g : gps)
+    if (g.drive < 0 || g.drive >= std::max(drives, 1))
+      return bad.message = "a GPS fix of drive " + std::to_string(g.drive) + ", which has no frames", bad;
+  for (const auto& p : priors)
+    if (p.frame < 0 || p.frame >= static_cast<int>(frames.size()))
+      return bad.message = "a pose prior on frame " + std::to_string(p.frame) + ", which does not exist", bad;
+  if (drives <= 1) return Builder(frames, gps, priors, 1, config, progress).run();
+  // One timeline: the time-based steps (GPS windows, the frame nearest a fix) never mix drives.
+  const double gap_s = 10.0 * std::max(config.gps.window_gap_s, config.gps.max_time_to_frame_s) + 1000.0;
+  const DriveTimeline timeline = make_timeline(frames, gps, drives, gap_s);
+  const std::vector<KeyFrame> shifted = on_timeline(frames, timeline);
+  return Builder(shifted, on_timeline(gps, timeline), priors, drives, config, progress).run();
 }
 
 }  // namespace umbra::mapping

@@ -17,6 +17,7 @@
 
 #include "filter/motion_model.hpp"
 #include "mapping/gps_anchor.hpp"
+#include "mapping/drives.hpp"
 #include "mapping/front_end.hpp"
 #include "mapping/gps_report.hpp"
 #include "mapping/loop_closer.hpp"
@@ -78,9 +79,20 @@ struct MappingResult {
   optimization::OptimizationResult final_solve;  ///< rounds, chi2, status
   std::vector<NetworkEdge> edges;
   std::vector<StageTime> times;
+  std::vector<GpsAlignment> drive_alignments;  ///< per drive, of its first GPS window
+  DriveParts drive_parts;  ///< several drives: which the registration links join
 };
 
 MappingResult build_map(const std::vector<KeyFrame>& frames, const std::vector<GpsObservation>& gps,
                         const MappingConfig& config, const ProgressCallback& progress = {});
+
+/// Several drives (KeyFrame::drive, GpsObservation::drive; drives.hpp) and pose priors on
+/// frames of an earlier map. Each drive is aligned by its own GPS, the front end never
+/// links across drives, the loop closer and the dense pass link them, and one solve
+/// places all. Not ok, naming them, when drives share no place with the others and GPS
+/// cannot hold every part; with GPS on every part, ok and a map in parts (drive_parts).
+MappingResult build_map(const std::vector<KeyFrame>& frames, const std::vector<GpsObservation>& gps,
+                        const std::vector<FramePrior>& priors, const MappingConfig& config,
+                        const ProgressCallback& progress = {});
 
 }  // namespace umbra::mapping

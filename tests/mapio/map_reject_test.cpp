@@ -80,10 +80,10 @@ TEST(MapReject, OtherFilesAreNotMaps) {
 
 TEST(MapReject, OtherVersionsSayWhichVersionTheyAre) {
   const Bytes good = sample();
-  const std::string v2 = rejection(with_magic("UMBRA-MAP 2\n", good), "v2");
-  EXPECT_TRUE(has(v2, "format version 2")) << v2;
-  EXPECT_TRUE(has(v2, "this build reads version 1")) << v2;
-  EXPECT_TRUE(has(v2, "newer")) << v2;
+  const std::string v3 = rejection(with_magic("UMBRA-MAP 3\n", good), "v3");
+  EXPECT_TRUE(has(v3, "format version 3")) << v3;
+  EXPECT_TRUE(has(v3, "this build reads versions 1 to 2")) << v3;
+  EXPECT_TRUE(has(v3, "newer")) << v3;
   const std::string v12 = rejection(with_magic("UMBRA-MAP 12\n", good), "v12");
   EXPECT_TRUE(has(v12, "format version 12")) << v12;
   const std::string v0 = rejection(with_magic("UMBRA-MAP 0\n", good), "v0");

@@ -281,12 +281,12 @@ TEST_F(MapTool, ValidateExitCodes) {
   EXPECT_EQ(cut.status, 2);
   EXPECT_TRUE(has(cut.err, "truncated")) << cut.err;
 
-  Bytes v2 = bytes;
-  v2[10] = '2';
-  write_file(dir_ + "v2.umap", v2);
-  const Outcome future = run("validate " + dir_ + "v2.umap");
+  Bytes v3 = bytes;
+  v3[10] = '3';
+  write_file(dir_ + "v3.umap", v3);
+  const Outcome future = run("validate " + dir_ + "v3.umap");
   EXPECT_EQ(future.status, 2);
-  EXPECT_TRUE(has(future.err, "format version 2; this build reads version 1")) << future.err;
+  EXPECT_TRUE(has(future.err, "format version 3; this build reads versions 1 to 2")) << future.err;
 
   const Outcome missing = run("validate " + dir_ + "none.umap");
   EXPECT_EQ(missing.status, 2);

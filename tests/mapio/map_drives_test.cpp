@@ -1,0 +1,155 @@
+// Maps of several drives (format version 2, the DRIV section; maps/README.md): the drive
+// of every frame round-trips, one drive stays a version-1 file byte for byte, old files
+// read as drive 0, and the reader rejects drive records that do not fit the frames.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "io/error.hpp"
+#include "io/map_file.hpp"
+#include "map_test_util.hpp"
+
+namespace umbra {
+namespace {
+
+using namespace mapio::test;
+
+/// Three drives of 4, 3 and 5 frames; each drive's clock starts again at 1000 s.
+Map three_drive_map() {
+  Map map = make_map(12, 6);
+  const int drive_of[12] = {0, 0, 0, 0, 1, 1, 1, 2, 2, 2, 2, 2};
+  const int first_of[3] = {0, 4, 7};
+  for (std::size_t i = 0; i < map.frames.size(); ++i) {
+    MapFrame& f = map.frames[i];
+    f.drive = static_cast<std::uint32_t>(drive_of[i]);
+    f.timestamp_s = 1000.0 + static_cast<double>(static_cast<int>(i) - first_of[drive_of[i]]);
+  }
+  map.drives = {"a.log", "b.log.gz", "c.bag"};
+  return map;
+}
+
+std::string text(const Bytes& b, std::size_t n) { return std::string(b.begin(), b.begin() + static_cast<long>(n)); }
+
+TEST(MapDrives, DrivesRoundTripInAVersion2File) {
+  const Map map = three_drive_map();
+  const Bytes bytes = io::encode_map(map);
+  EXPECT_EQ(text(bytes, 12), "UMBRA-MAP 2\n");
+  io::MapInfo info;
+  const Map back = io::decode_map(bytes, "three.umap", &info);
+  EXPECT_EQ(info.format_version, 2u);
+  ASSERT_EQ(back.frames.size(), map.frames.size());
+  for (std::size_t i = 0; i < map.frames.size(); ++i) EXPECT_EQ(back.frames[i].drive, map.frames[i].drive) << i;
+  EXPECT_EQ(back.drives, map.drives);
+  ASSERT_EQ(info.drive_frames.size(), 3u);
+  EXPECT_EQ(info.drive_frames[0], 4u);
+  EXPECT_EQ(info.drive_frames[1], 3u);
+  EXPECT_EQ(info.drive_frames[2], 5u);
+  EXPECT_EQ(io::encode_map(back), bytes);  // and back again, bit for bit
+}
+
+TEST(MapDrives, OneDriveIsStillAVersion1FileByteForByte) {
+  Map map = make_map(5, 4);
+  const Bytes before = io::encode_map(map);
+  EXPECT_EQ(text(before, 12), "UMBRA-MAP 1\n");
+  map.drives = {"only.log"};  // one drive: nothing to record
+  EXPECT_EQ(io::encode_map(map), before);
+  const Bytes tagged = io::encode_map(three_drive_map());
+  EXPECT_EQ(layout(before).sections.size() + 1, layout(tagged).sections.size());
+}
+
+TEST(MapDrives, Version1FilesReadAsDriveZero) {
+  const Map back = io::decode_map(io::encode_map(make_map(6, 3)), "v1.umap");
+  for (const MapFrame& f : back.frames) EXPECT_EQ(f.drive, 0u);
+  EXPECT_TRUE(back.drives.empty());
+}
+
+TEST(MapDrives, HeaderOnlyReadingSeesTheDrives) {
+  const std::string path = test_dir() + "three.umap";
+  io::write_map(path, three_drive_map());
+  const io::MapInfo info = io::read_map_info(path);
+  ASSERT_EQ(info.drive_labels.size(), 3u);
+  EXPECT_EQ(info.drive_labels[1], "b.log.gz");
+  EXPECT_EQ(info.drive_frames[2], 5u);
+}
+
+TEST(MapDrives, TimeMayStartAgainOnlyAtANewDrive) {
+  Map map = three_drive_map();
+  map.frames[5].timestamp_s = map.frames[4].timestamp_s;  // within drive 1: not increasing
+  EXPECT_THROW(io::encode_map(map), std::invalid_argument);
+  Map interleaved = three_drive_map();
+  interleaved.frames[8].drive = 1;  // drive 1 after drive 2 started
+  try {
+    io::encode_map(interleaved);
+    FAIL() << "an interleaved drive was written";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("drive"), std::string::npos) << e.what();
+  }
+}
+
+std::string rejection(const Bytes& bytes) {
+  try {
+    io::decode_map(bytes, "bad.umap");
+  } catch (const MapFormatError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+/// The DRIV section's payload offset in `b`.
+std::size_t driv_payload(const Bytes& b) { return layout(b).section("DRIV").payload; }
+
+std::string resealed_rejection(Bytes b) {
+  reseal(b);
+  return rejection(b);
+}
+
+TEST(MapDrives, ReaderRejectsDriveRecordsThatDoNotFit) {
+  const Bytes good = io::encode_map(three_drive_map());
+  const std::size_t at = driv_payload(good);
+  // Labels: 4 + (4+5) + (4+8) + (4+5) = 34 bytes, then the frame count.
+  const std::size_t frame_count_at = at + 34;
+  ASSERT_EQ(u32_at(good, frame_count_at), 12u);
+
+  Bytes bad_drive = good;  // frame 3 of drive 7 of 3
+  set_u32(bad_drive, frame_count_at + 4 + 4 * 3, 7);
+  const std::string r1 = resealed_rejection(bad_drive);
+  EXPECT_NE(r1.find("drive 7 of 3"), std::string::npos) << r1;
+
+  Bytes bad_count = good;
+  set_u32(bad_count, frame_count_at, 11);
+  const std::string r2 = resealed_rejection(bad_count);
+  EXPECT_NE(r2.find("HEAD says 12"), std::string::npos) << r2;
+
+  Bytes as_v1 = good;  // a DRIV section in a version-1 file
+  as_v1.at(10) = '1';
+  const std::string r3 = resealed_rejection(as_v1);
+  EXPECT_NE(r3.find("version-1 file has no DRIV"), std::string::npos) << r3;
+
+  Bytes interleaved = good;  // frame 8 (drive 2) said to be drive 1: drive 1 again after drive 2
+  set_u32(interleaved, frame_count_at + 4 + 4 * 8, 1);
+  const std::string r4 = resealed_rejection(interleaved);
+  EXPECT_NE(r4.find("drives in increasing order"), std::string::npos) << r4;
+}
+
+TEST(MapDrives, UmbraMapInfoListsTheDrives) {
+  const std::string dir = test_dir();
+  io::write_map(dir + "three.umap", three_drive_map());
+  const std::string cmd = std::string(UMBRA_BIN_DIR) + "/umbra-map info " + dir + "three.umap >" + dir + "out.txt";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const Bytes out = read_file(dir + "out.txt");
+  const std::string s(out.begin(), out.end());
+  EXPECT_NE(s.find("drives         3"), std::string::npos) << s;
+  EXPECT_NE(s.find("drive 1      3 frames, b.log.gz"), std::string::npos) << s;
+  const std::string json = std::string(UMBRA_BIN_DIR) + "/umbra-map info --json " + dir + "three.umap >" + dir + "j.txt";
+  ASSERT_EQ(std::system(json.c_str()), 0);
+  const Bytes j = read_file(dir + "j.txt");
+  const std::string js(j.begin(), j.end());
+  EXPECT_NE(js.find("\"drive\": 2"), std::string::npos) << js;
+  EXPECT_NE(js.find("\"frames\": 5"), std::string::npos) << js;
+  EXPECT_NE(js.find("\"label\": \"c.bag\""), std::string::npos) << js;
+}
+
+}  // namespace
+}  // namespace umbra
