@@ -57,6 +57,18 @@ void print_provenance(std::ostream& out, const io::MapInfo& info) {
   }
 }
 
+/// "drives         1 (one drive)" or a line per drive: index, frames, label.
+void print_drives(std::ostream& out, const io::MapInfo& info) {
+  if (info.drive_labels.empty()) {
+    out << "drives         1\n";
+    return;
+  }
+  out << "drives         " << info.drive_labels.size() << "\n";
+  for (std::size_t d = 0; d < info.drive_labels.size(); ++d)
+    out << "  drive " << d << "      " << info.drive_frames[d] << " frames"
+        << (info.drive_labels[d].empty() ? "" : ", " + printable(info.drive_labels[d])) << "\n";
+}
+
 void print_header(std::ostream& out, const std::string& path, const io::MapInfo& info) {
   const Pose2& m = info.mounting.laser_in_robot;
   out << "map            " << path << "\n"
@@ -68,6 +80,7 @@ void print_header(std::ostream& out, const std::string& path, const io::MapInfo&
       << " rad\n"
       << "frames         " << info.frame_count << "\n"
       << "points         " << info.point_count << "\n";
+  print_drives(out, info);
 }
 
 /// South-west and north-east corners of the point extent.
@@ -185,6 +198,15 @@ std::string json(const std::string& path, const io::MapInfo& info, const MapSumm
   j.end_object();
   j.field("frame_count", info.frame_count);
   j.field("point_count", info.point_count);
+  j.begin_array("drives");  // one object per drive; a map of one drive: one, unlabelled
+  for (std::size_t d = 0; d < std::max<std::size_t>(1, info.drive_labels.size()); ++d) {
+    j.begin_object();
+    j.field("drive", static_cast<std::uint64_t>(d));
+    j.field("frames", info.drive_labels.empty() ? info.frame_count : info.drive_frames[d]);
+    j.field("label", info.drive_labels.empty() ? std::string() : info.drive_labels[d]);
+    j.end_object();
+  }
+  j.end_array();
   if (summary) json_summary(j, info, *summary);
   json_self_check(j, info);
   j.begin_object("provenance");
