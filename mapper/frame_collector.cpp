@@ -52,6 +52,7 @@ CollectedDrive collect_frames(const std::string& log_path, const MapperConfig& c
     out.gps.push_back({f.fix.timestamp_s, enu.head<2>(), geo::fix_covariance_en(f.fix, config.gps_filter), f.odometry});
   }
   out.log = reader.stats();
+  out.frame_count = out.frames.size();
   out.scans_dropped_no_odometry = stream.stats().dropped_no_odometry;
   out.used_laser_odometry = stream.stats().used_laser_odometry;
   if (out.log.scans() == 0) throw ParseError(log_path, 0, "", "the log contains no laser scans (FLASER, ROBOTLASER1 or LaserScan)");

@@ -15,6 +15,7 @@ namespace umbra::mapper {
 
 struct CollectedDrive {
   std::vector<mapping::KeyFrame> frames;
+  std::size_t frame_count = 0;  ///< frames.size() when read (frames may move on)
   std::vector<mapping::GpsObservation> gps;  ///< accepted fixes, map frame
   bool has_origin = false;
   GeodeticPoint origin;  ///< the first accepted fix

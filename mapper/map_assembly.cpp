@@ -23,6 +23,7 @@ Map assemble_map(const std::vector<mapping::KeyFrame>& frames, const FramePoses&
     f.pose = poses.poses[k];
     f.covariance = k < poses.covariances.size() ? poses.covariances[k] : Eigen::Matrix3d::Zero();
     f.scan = frames[k].scan;
+    f.drive = static_cast<std::uint32_t>(frames[k].drive);
     map.frames.push_back(std::move(f));
   }
   return map;
@@ -38,7 +39,7 @@ std::string fixed(double v, int decimals) {
 
 io::PoseTable frame_pose_table(const Map& map) {
   io::PoseTable table;
-  table.extra_columns = {"frame_id", "sigma_x", "sigma_y", "sigma_heading", "points"};
+  table.extra_columns = {"frame_id", "sigma_x", "sigma_y", "sigma_heading", "points", "drive"};
   const geo::LocalFrame frame(map.origin);
   for (const MapFrame& f : map.frames) {
     io::PoseRow row;
@@ -50,7 +51,8 @@ io::PoseTable frame_pose_table(const Map& map) {
     }
     row.extra = {std::to_string(f.id), fixed(std::sqrt(std::max(0.0, f.covariance(0, 0))), 4),
                  fixed(std::sqrt(std::max(0.0, f.covariance(1, 1))), 4),
-                 fixed(std::sqrt(std::max(0.0, f.covariance(2, 2))), 6), std::to_string(f.scan.size())};
+                 fixed(std::sqrt(std::max(0.0, f.covariance(2, 2))), 6), std::to_string(f.scan.size()),
+                 std::to_string(f.drive)};
     table.rows.push_back(std::move(row));
   }
   return table;

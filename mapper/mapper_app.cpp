@@ -13,8 +13,10 @@
 #include "io/map_file.hpp"
 #include "io/png.hpp"
 #include "io/pose_file.hpp"
+#include "mapper/drive_set.hpp"
 #include "mapper/frame_collector.hpp"
 #include "mapper/map_assembly.hpp"
+#include "mapper/map_update.hpp"
 #include "mapper/mapper_config.hpp"
 #include "mapper/summary.hpp"
 #include "mapping/self_check.hpp"
@@ -24,7 +26,10 @@ namespace umbra::mapper {
 namespace {
 
 struct Args {
-  std::string log, out, poses, tum, picture, trajectory, trajectory_origin, dead_reckoning;
+  std::vector<std::string> logs;
+  std::string log;  ///< the logs, ", " between them (one log: its path)
+  std::string update;
+  std::string out, poses, tum, picture, trajectory, trajectory_origin, dead_reckoning;
   io::BagTopics topics;
   std::vector<std::string> configs, sets;
   bool print_config = false, lenient = false, no_picture = false, quiet = false;
@@ -56,6 +61,13 @@ std::vector<std::pair<std::string, std::string>> provenance(const Args& a, const
           {"parameters", params.to_yaml("mapper parameters used")}};
 }
 
+std::vector<std::pair<std::string, std::string>> provenance_of(const Args& a, const config::ParamSet& params,
+                                                               const std::string& method) {
+  auto p = provenance(a, params, method);
+  if (!a.update.empty()) p.insert(p.begin() + 3, {"updated_from", a.update});
+  return p;
+}
+
 FramePoses poses_from_trajectory(const std::vector<mapping::KeyFrame>& frames, const Trajectory& traj,
                                  std::vector<mapping::KeyFrame>* kept) {
   FramePoses out;
@@ -80,7 +92,7 @@ FramePoses poses_from_trajectory(const std::vector<mapping::KeyFrame>& frames, c
 }
 
 /// The accepted fixes (east/north about the drive's first fix) moved into the frame about `origin`.
-std::vector<mapping::GpsObservation> fixes_about(const CollectedDrive& drive, const GeodeticPoint& origin) {
+std::vector<mapping::GpsObservation> fixes_about(const DriveSet& drive, const GeodeticPoint& origin) {
   std::vector<mapping::GpsObservation> out = drive.gps;
   if (!drive.has_origin) return out;
   const geo::LocalFrame from(drive.origin), to(origin);
@@ -89,6 +101,66 @@ std::vector<mapping::GpsObservation> fixes_about(const CollectedDrive& drive, co
     g.position_m = enu.head<2>();
   }
   return out;
+}
+
+/// The drives of the map: an earlier map's (--update), then every --log in order.
+DriveSet read_drives(const Args& a, const MapperConfig& config) {
+  io::LogOptions log_options;
+  log_options.read.lenient = a.lenient;
+  log_options.topics = a.topics;
+  DriveSet set;
+  if (!a.update.empty()) {
+    const Map old = io::read_map(a.update);
+    add_old_map(&set, old, a.update, UpdateConfig{});
+    std::fprintf(stderr, "mapper: %s: %zu map frames of %d drive%s, kept and held by their covariances\n",
+                 a.update.c_str(), old.frames.size(), set.drives(), set.drives() == 1 ? "" : "s");
+    if (!old.georeferenced)
+      std::fprintf(stderr, "mapper: WARNING %s is not georeferenced: a new drive's GPS cannot place it in that map\n",
+                   a.update.c_str());
+  }
+  for (const std::string& log : a.logs) {
+    CollectedDrive drive = collect_frames(log, config, log_options);
+    std::fprintf(stderr, "mapper: %s: %zu map frames from %llu scans, %llu of %llu GPS fixes accepted (%.2f s)\n",
+                 log.c_str(), drive.frames.size(), static_cast<unsigned long long>(drive.scans),
+                 static_cast<unsigned long long>(drive.fixes_accepted), static_cast<unsigned long long>(drive.fixes),
+                 drive.seconds);
+    if (drive.frames.size() < 2)
+      throw ParseError(log, 0, "", "only " + std::to_string(drive.frames.size()) +
+                                       " usable map frames (need 2): too few scans with enough points");
+    if (set.drives() > 0 && drive.mounting.laser_in_robot.translation() != set.mounting.laser_in_robot.translation())
+      std::fprintf(stderr, "mapper: note: %s has another laser mounting; the map keeps the first drive's\n", log.c_str());
+    add_drive(&set, std::move(drive), log);
+  }
+  return set;
+}
+
+std::string drive_name(const DriveSet& set, int d) {
+  return "drive " + std::to_string(d) + " (" + set.labels[static_cast<std::size_t>(d)] + ")";
+}
+
+std::string drive_names(const DriveSet& set, const std::vector<int>& drives) {
+  std::string s;
+  for (std::size_t k = 0; k < drives.size(); ++k)
+    s += (k == 0 ? "" : k + 1 == drives.size() ? " and " : ", ") + drive_name(set, drives[k]);
+  return s;
+}
+
+/// Drives that share no place with the others: an error naming them when GPS cannot hold
+/// every part, else a warning (a map in parts).
+void report_drive_parts(const DriveSet& set, const mapping::MappingResult& r) {
+  const mapping::DriveParts& parts = r.drive_parts;
+  if (parts.connected()) return;
+  std::vector<int> lonely;
+  for (std::size_t p = 1; p < parts.parts.size(); ++p)
+    lonely.insert(lonely.end(), parts.parts[p].begin(), parts.parts[p].end());
+  std::sort(lonely.begin(), lonely.end());
+  const std::string what = drive_names(set, lonely) + (lonely.size() == 1 ? " shares" : " share") +
+                           " no place with " + drive_names(set, parts.parts.front()) +
+                           ": no registration links them";
+  if (!r.ok) throw InputError(set.labels[static_cast<std::size_t>(lonely.front())], 0, "",
+                              what + ", and not every part has GPS to hold it in the map frame");
+  std::fprintf(stderr, "mapper: WARNING %s; each part is held by its own GPS: the map is in %zu parts\n",
+               what.c_str(), parts.parts.size());
 }
 
 }  // namespace
@@ -101,7 +173,14 @@ int run(int argc, char** argv) {
                    "and filtered, normals estimated, map frames chosen along the path, registered pairwise by robust\n"
                    "ICP into a constraint network, and all frame poses solved together by Lu-Milios optimisation\n"
                    "anchored by the GPS fixes at the entry and exit of the blocked area.");
-  opt.value("log", "LOG", "CARMEN log, plain or gzip ('-' for standard input), or ROS 1 bag (required)", &a.log);
+  opt.repeated("log", "LOG",
+               "CARMEN log, plain or gzip ('-' for standard input), or ROS 1 bag (required); repeated: one map from "
+               "several drives of the same area (the drive column of --poses is the 0-based index of its --log)",
+               &a.logs);
+  opt.value("update", "MAP",
+            "add the --log drives to this existing map (its frames are kept and may move within their "
+            "uncertainty); its drives come first",
+            &a.update);
   opt.value("out", "MAP", "map file to write (atomically) (required)", &a.out);
   opt.value("poses", "CSV", "also write one row per map frame: timestamp,x,y,heading,latitude,longitude,...", &a.poses);
   opt.value("tum", "FILE", "also write the map frame poses as TUM", &a.tum);
@@ -133,22 +212,15 @@ int run(int argc, char** argv) {
     return 0;
   }
   // Checked after --print-config, which needs neither.
-  if (a.log.empty()) throw app::UsageError("missing required option --log (see --help)");
+  if (a.logs.empty()) throw app::UsageError("missing required option --log (see --help)");
+  for (std::size_t k = 0; k < a.logs.size(); ++k) a.log += (k == 0 ? "" : ", ") + a.logs[k];
+  if (!a.trajectory.empty() && (a.logs.size() > 1 || !a.update.empty()))
+    throw app::UsageError("--trajectory maps one drive: not with several --log or --update");
   if (a.out.empty()) throw app::UsageError("missing required option --out (see --help)");
   if (!a.trajectory.empty() && a.trajectory_origin.empty())
     throw app::UsageError("--trajectory needs --trajectory-origin LAT,LON,ALT");
 
-  io::LogOptions log_options;
-  log_options.read.lenient = a.lenient;
-  log_options.topics = a.topics;
-  const CollectedDrive drive = collect_frames(a.log, config, log_options);
-  std::fprintf(stderr, "mapper: %s: %zu map frames from %llu scans, %llu of %llu GPS fixes accepted (%.2f s)\n",
-               a.log.c_str(), drive.frames.size(), static_cast<unsigned long long>(drive.scans),
-               static_cast<unsigned long long>(drive.fixes_accepted), static_cast<unsigned long long>(drive.fixes),
-               drive.seconds);
-  if (drive.frames.size() < 2)
-    throw ParseError(a.log, 0, "", "only " + std::to_string(drive.frames.size()) +
-                                       " usable map frames (need 2): too few scans with enough points");
+  const DriveSet drive = read_drives(a, config);
 
   Map map;
   std::unique_ptr<mapping::MappingResult> result;
@@ -168,13 +240,15 @@ int run(int argc, char** argv) {
       std::fprintf(stderr, "mapper: no usable GPS fix: the map is in the odometry frame with the first pose fixed\n");
     std::map<std::string, std::unique_ptr<app::Progress>> bars;
     result = std::make_unique<mapping::MappingResult>(
-        mapping::build_map(drive.frames, drive.gps, config.mapping, progress_bars(&bars, !a.quiet)));
+        mapping::build_map(drive.frames, drive.gps, drive.priors, config.mapping, progress_bars(&bars, !a.quiet)));
+    report_drive_parts(drive, *result);
     if (!result->ok) throw std::runtime_error(result->message);
     map = assemble_map(drive.frames, {result->poses, result->covariances}, drive.has_origin, drive.origin,
-                       drive.mounting, provenance(a, params, "optimised: Lu-Milios over ICP and GPS constraints"));
+                       drive.mounting, provenance_of(a, params, "optimised: Lu-Milios over ICP and GPS constraints"));
     dead_reckoning = result->initial_poses;
-    map.self_check = mapping::self_check(
-        map, mapping::gps_residuals(drive.frames, result->poses, drive.gps, config.mapping.gps), config.self_check);
+    if (drive.drives() > 1) map.drives = drive.labels;
+    map.self_check =
+        mapping::self_check(map, drive_gps_residuals(drive, result->poses, config.mapping.gps), config.self_check);
   }
 
   io::write_map(a.out, map);
@@ -207,7 +281,8 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "mapper: wrote %s\n", path.c_str());
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cerr << format_summary(drive, result.get(), *map.self_check, config.self_check, total);
+  std::cerr << format_summary(totals(drive), result.get(), *map.self_check, config.self_check, total);
+  if (drive.drives() > 1) std::cerr << format_drives(drive, result.get());
   return 0;
 }
 

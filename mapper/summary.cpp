@@ -16,6 +16,19 @@ std::string cm(double m) { return std::isfinite(m) ? format("%.1f cm", 100.0 * m
 
 }  // namespace
 
+std::string format_drives(const DriveSet& set, const mapping::MappingResult* r) {
+  std::string s = format("  drives     %d, each aligned by its own GPS", set.drives());
+  if (set.loaded_drives > 0) s += format(" (%zu from the map updated, held by their covariances)", set.loaded_drives);
+  s += "\n";
+  for (int d = 0; d < set.drives(); ++d)
+    s += format("    drive %d  %zu frames, %zu GPS fixes  %s\n", d, set.frames_per_drive[static_cast<std::size_t>(d)],
+                set.fixes_per_drive[static_cast<std::size_t>(d)], set.labels[static_cast<std::size_t>(d)].c_str());
+  if (r)
+    s += format("    links between drives %zu; %zu connected part%s\n", r->drive_parts.links_between,
+                r->drive_parts.parts.size(), r->drive_parts.parts.size() == 1 ? "" : "s");
+  return s;
+}
+
 std::string format_self_check(const MapSelfCheck& c, const mapping::SelfCheckConfig& config) {
   std::string s = format("  self-check %s: revisits %s median, %s p90 over %.0f pairs (%.1fx the neighbour level, "
                          "%.0f %% of pairs far above it)\n",
@@ -51,7 +64,7 @@ std::string format_summary(const CollectedDrive& d, const mapping::MappingResult
            ull(d.log.malformed), ull(d.log.unknown), ull(d.log.non_increasing), ull(d.log.invalid_ranges),
            ull(d.scans_dropped_no_odometry));
   s += format("  frames     %zu map frames from %llu scans, %llu points (%llu foliage, %llu poorly fitted points removed)\n",
-           d.frames.size(), ull(d.scans), ull(d.preprocessed_points), ull(d.foliage_points), ull(d.poor_fit_points));
+           d.frame_count, ull(d.scans), ull(d.preprocessed_points), ull(d.foliage_points), ull(d.poor_fit_points));
   s += format("  gps        %llu fixes, %llu accepted%s\n", ull(d.fixes), ull(d.fixes_accepted),
            d.has_origin ? "" : "  -> no usable GPS: the map is in the odometry frame, first pose fixed");
   if (!r) return s + format_self_check(check, check_config);
