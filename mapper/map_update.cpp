@@ -17,14 +17,15 @@ void add_old_map(DriveSet* set, const Map& old, const std::string& path, const U
     const std::string own = d < old.drives.size() ? old.drives[d] : std::string();
     set->labels.push_back(!own.empty() ? own : drives == 1 ? path : path + " drive " + std::to_string(d));
   }
+  for (const MapFrame& f : old.frames) ++set->frames_per_drive[f.drive];
   set->frames.reserve(old.frames.size());
   for (const MapFrame& f : old.frames) {
     const int frame = static_cast<int>(set->frames.size());
+    const double scale = config.spread_over_drive ? static_cast<double>(set->frames_per_drive[f.drive]) : 1.0;
     set->frames.push_back({f.timestamp_s, f.pose, f.scan, static_cast<int>(f.drive)});
     set->priors.push_back({frame, f.pose,
-                           mapping::prior_covariance(f.covariance, config.min_prior_sigma_m,
+                           mapping::prior_covariance(scale * f.covariance, config.min_prior_sigma_m,
                                                      deg_to_rad(config.min_prior_sigma_deg))});
-    ++set->frames_per_drive[f.drive];
   }
   set->loaded_drives = drives;
 }
