@@ -1,10 +1,24 @@
 #include "mapper/map_update.hpp"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
+#include <vector>
 
 #include "core/angles.hpp"
 
 namespace umbra::mapper {
+namespace {
+
+/// tr of the inverse of the position block (1 / var x + 1 / var y for a diagonal one), with
+/// the floor: how firmly the frame was held.
+double position_information(const Eigen::Matrix3d& covariance, const UpdateConfig& config) {
+  const double floor = config.min_prior_sigma_m * config.min_prior_sigma_m;
+  Eigen::Matrix2d c = 0.5 * (covariance.topLeftCorner<2, 2>() + covariance.topLeftCorner<2, 2>().transpose());
+  c += floor * Eigen::Matrix2d::Identity();
+  return c.llt().solve(Eigen::Matrix2d::Identity()).trace();
+}
+
+}  // namespace
 
 void add_old_map(DriveSet* set, const Map& old, const std::string& path, const UpdateConfig& config) {
   std::size_t drives = std::max<std::size_t>(old.drives.size(), 1);
@@ -17,14 +31,21 @@ void add_old_map(DriveSet* set, const Map& old, const std::string& path, const U
     const std::string own = d < old.drives.size() ? old.drives[d] : std::string();
     set->labels.push_back(!own.empty() ? own : drives == 1 ? path : path + " drive " + std::to_string(d));
   }
-  for (const MapFrame& f : old.frames) ++set->frames_per_drive[f.drive];
+  // Per drive, the sum of the frames' position information (the share's denominator).
+  std::vector<double> information(drives, 0.0);
+  for (const MapFrame& f : old.frames) {
+    ++set->frames_per_drive[f.drive];
+    information[f.drive] += position_information(f.covariance, config);
+  }
   set->frames.reserve(old.frames.size());
   for (const MapFrame& f : old.frames) {
     const int frame = static_cast<int>(set->frames.size());
-    const double scale = config.spread_over_drive ? static_cast<double>(set->frames_per_drive[f.drive]) : 1.0;
+    double scale = 1.0;
+    if (config.prior_anchors > 0.0)
+      scale = information[f.drive] / (config.prior_anchors * position_information(f.covariance, config));
     set->frames.push_back({f.timestamp_s, f.pose, f.scan, static_cast<int>(f.drive)});
     set->priors.push_back({frame, f.pose,
-                           mapping::prior_covariance(scale * f.covariance, config.min_prior_sigma_m,
+                           mapping::prior_covariance(std::max(scale, 1.0) * f.covariance, config.min_prior_sigma_m,
                                                      deg_to_rad(config.min_prior_sigma_deg))});
   }
   set->loaded_drives = drives;

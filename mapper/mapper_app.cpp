@@ -111,7 +111,7 @@ DriveSet read_drives(const Args& a, const MapperConfig& config) {
   DriveSet set;
   if (!a.update.empty()) {
     const Map old = io::read_map(a.update);
-    add_old_map(&set, old, a.update, UpdateConfig{});
+    add_old_map(&set, old, a.update, config.update);
     std::fprintf(stderr, "mapper: %s: %zu map frames of %d drive%s, kept and held by their covariances\n",
                  a.update.c_str(), old.frames.size(), set.drives(), set.drives() == 1 ? "" : "s");
     if (!old.georeferenced)

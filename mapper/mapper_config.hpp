@@ -5,6 +5,7 @@
 #include "geo/gps_filter.hpp"
 #include "mapping/keyframes.hpp"
 #include "mapping/map_builder.hpp"
+#include "mapper/update_config.hpp"
 #include "mapping/self_check.hpp"
 #include "scan/preprocess.hpp"
 
@@ -25,6 +26,7 @@ struct MapperConfig {
   geo::GpsFilterConfig gps_filter;
   mapping::MappingConfig mapping;
   mapping::SelfCheckConfig self_check;  ///< the check of the map written (no ground truth)
+  UpdateConfig update;                  ///< mapper --update: how the old map's frames are held
   double max_odometry_gap_s = 5.0;  ///< scans farther in time from any odometry are dropped
   int picture_width_px = 1600;      ///< 0: no picture
 };

@@ -1,0 +1,203 @@
+// mapper with several --log and with --update (issue 11), end to end on CARMEN logs of
+// the synthetic city block: the drive of every frame goes through the map file, umbra-map
+// info and the drive column of --poses; a drive that shares no place with the others is
+// an error naming its log; --update keeps the old map's frames and adds the new drive.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "geo/local_frame.hpp"
+#include "io/carmen_writer.hpp"
+#include "io/map_file.hpp"
+#include "support/synthetic_world.hpp"
+
+namespace umbra {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kBin = UMBRA_BIN_DIR;
+const GeodeticPoint kOrigin{31.2060, 121.4420, 14.0};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Exit {
+  int code = -1;
+  std::string err;
+};
+
+/// A drive once round the block and 50 m again, 1 m per scan; odometry with a scale
+/// error in its own frame; RTK fixes over the first and last 12 m when `gps`.
+void write_log(const fs::path& path, unsigned seed, double scale, const Pose2& odometry_start, bool gps) {
+  const testing::World world = testing::city_block_world();
+  const std::vector<Pose2> laps = testing::two_laps_around_the_block();
+  const std::vector<Pose2> truth(laps.begin(), laps.begin() + 230);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0.0, 1.0);
+  testing::LaserSpec laser;
+  laser.range_noise_m = 0.01;
+  const geo::LocalFrame frame(kOrigin);
+  Drive d;
+  Pose2 odometry = odometry_start;
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    if (k > 0) {
+      const Pose2 step = truth[k - 1].between(truth[k]);
+      odometry = odometry * Pose2(scale * step.x + 0.005 * n(rng), scale * step.y + 0.005 * n(rng),
+                                  step.heading + 0.001 * n(rng));
+    }
+    const double t = 100.0 + static_cast<double>(k);
+    LaserScan scan = testing::make_scan(world, truth[k], laser, seed * 1000u + static_cast<unsigned>(k));
+    scan.timestamp_s = t;
+    d.scans.push_back(scan);
+    OdometryReading o;
+    o.timestamp_s = t;
+    o.pose = odometry;
+    d.odometry.push_back(o);
+    if (gps && (k < 12 || k + 12 >= truth.size())) {
+      GpsFix f;
+      f.timestamp_s = t;
+      f.utc_s = t;
+      const GeodeticPoint g = frame.to_geodetic(Eigen::Vector2d(truth[k].translation() + 0.02 * Eigen::Vector2d(n(rng), n(rng))));
+      f.latitude_deg = g.latitude_deg, f.longitude_deg = g.longitude_deg, f.altitude_m = kOrigin.altitude_m;
+      f.quality = 4, f.satellites = 12, f.hdop = 0.8;
+      d.gps.push_back(f);
+    }
+  }
+  io::write_drive(path.string(), d, "synthetic city block drive", 6);
+}
+
+class MultiDrive : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("umbra_multidrive_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    write_log(dir_ / "a.log", 17, 1.02, Pose2(), true);
+    write_log(dir_ / "b.log", 29, 0.985, Pose2(-40.0, 25.0, 2.0), true);
+    write_log(dir_ / "far.log", 31, 1.0, Pose2(3000.0, 3000.0, 0.0), false);  // no GPS, far away
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+
+  static Exit run(const std::string& program, const std::string& args) {
+    const fs::path err = dir_ / "stderr.txt";
+    const std::string cmd =
+        kBin + "/" + program + " " + args + " >" + (dir_ / "stdout.txt").string() + " 2>" + err.string();
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err)};
+  }
+  static std::string p(const std::string& name) { return (dir_ / name).string(); }
+  static std::string mapper(const std::string& args) { return "--quiet --no-picture " + args; }
+
+  /// The drive column of a --poses file, one entry per row.
+  static std::vector<int> drive_column(const std::string& csv) {
+    std::ifstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::string> header;
+    for (std::stringstream h(line); std::getline(h, line, ',');) header.push_back(line);
+    const auto col = std::find(header.begin(), header.end(), "drive") - header.begin();
+    EXPECT_EQ(static_cast<std::size_t>(col), header.size() - 1) << "drive is the last column";
+    std::vector<int> out;
+    for (std::string row; std::getline(in, row);) {
+      std::vector<std::string> cells;
+      for (std::stringstream r(row); std::getline(r, line, ',');) cells.push_back(line);
+      out.push_back(std::stoi(cells.at(static_cast<std::size_t>(col))));
+    }
+    return out;
+  }
+
+  static fs::path dir_;
+};
+fs::path MultiDrive::dir_;
+
+TEST_F(MultiDrive, TwoLogsMakeOneMapThatKnowsItsDrives) {
+  const Exit e = run("mapper", mapper("--log " + p("a.log") + " --log " + p("b.log") + " --out " + p("ab.map") +
+                                      " --poses " + p("ab.csv")));
+  ASSERT_EQ(e.code, 0) << e.err;
+  EXPECT_NE(e.err.find("links between drives"), std::string::npos) << e.err;
+  io::MapInfo info;
+  const Map map = io::read_map(p("ab.map"), &info);
+  EXPECT_EQ(info.format_version, 2u);
+  ASSERT_EQ(map.drives.size(), 2u);
+  EXPECT_EQ(map.drives[1], p("b.log"));
+  std::size_t of_drive[2] = {0, 0};
+  for (const MapFrame& f : map.frames) ++of_drive[f.drive];
+  EXPECT_GT(of_drive[0], 200u);
+  EXPECT_GT(of_drive[1], 100u);  // its odometry is short by 1.5 %: a frame every 2 m of it
+  const std::vector<int> column = drive_column(p("ab.csv"));
+  ASSERT_EQ(column.size(), map.frames.size());
+  for (std::size_t k = 0; k < column.size(); ++k) EXPECT_EQ(column[k], static_cast<int>(map.frames[k].drive)) << k;
+  const Exit i = run("umbra-map", "info " + p("ab.map"));
+  ASSERT_EQ(i.code, 0) << i.err;
+  EXPECT_NE(slurp(dir_ / "stdout.txt").find("drives         2"), std::string::npos);
+}
+
+TEST_F(MultiDrive, OneLogWritesAVersion1MapWithDriveZeroInThePoses) {
+  const Exit e = run("mapper", mapper("--log " + p("a.log") + " --out " + p("a.map") + " --poses " + p("a.csv")));
+  ASSERT_EQ(e.code, 0) << e.err;
+  io::MapInfo info;
+  const Map map = io::read_map(p("a.map"), &info);
+  EXPECT_EQ(info.format_version, 1u);
+  EXPECT_TRUE(map.drives.empty());
+  for (int d : drive_column(p("a.csv"))) EXPECT_EQ(d, 0);
+}
+
+TEST_F(MultiDrive, ADriveThatSharesNoPlaceIsAnErrorNamingItsLog) {
+  const Exit e = run("mapper", mapper("--log " + p("a.log") + " --log " + p("far.log") + " --out " + p("far.map")));
+  EXPECT_EQ(e.code, 2) << e.err;
+  EXPECT_NE(e.err.find("drive 1 (" + p("far.log") + ") shares no place with drive 0 (" + p("a.log") + ")"),
+            std::string::npos)
+      << e.err;
+  EXPECT_FALSE(fs::exists(p("far.map")));
+}
+
+TEST_F(MultiDrive, UpdateAddsADriveToAnExistingMap) {
+  ASSERT_EQ(run("mapper", mapper("--log " + p("a.log") + " --out " + p("old.map"))).code, 0);
+  const Map old = io::read_map(p("old.map"));
+  const Exit e = run("mapper", mapper("--update " + p("old.map") + " --log " + p("b.log") + " --out " + p("new.map") +
+                                      " --poses " + p("new.csv")));
+  ASSERT_EQ(e.code, 0) << e.err;
+  const Map updated = io::read_map(p("new.map"));
+  ASSERT_EQ(updated.drives.size(), 2u);
+  EXPECT_EQ(updated.drives[0], p("old.map"));
+  EXPECT_EQ(updated.drives[1], p("b.log"));
+  ASSERT_GT(updated.frames.size(), old.frames.size());
+  std::size_t moved_far = 0;
+  for (std::size_t k = 0; k < old.frames.size(); ++k) {
+    const MapFrame& a = old.frames[k];
+    const MapFrame& b = updated.frames[k];
+    ASSERT_EQ(b.drive, 0u);
+    EXPECT_DOUBLE_EQ(a.timestamp_s, b.timestamp_s);
+    EXPECT_EQ(a.scan.size(), b.scan.size());
+    const double sigma = std::sqrt(a.covariance(0, 0) + a.covariance(1, 1) + b.covariance(0, 0) + b.covariance(1, 1));
+    moved_far += translation_distance(a.pose, b.pose) > 3.0 * sigma;
+  }
+  EXPECT_LE(moved_far, old.frames.size() / 20) << "old frames move within their uncertainty";
+  bool updated_from = false;
+  for (const auto& [key, value] : updated.provenance) updated_from = updated_from || (key == "updated_from" && value == p("old.map"));
+  EXPECT_TRUE(updated_from);
+  const std::vector<int> column = drive_column(p("new.csv"));
+  EXPECT_EQ(std::count(column.begin(), column.end(), 1), static_cast<long>(updated.frames.size() - old.frames.size()));
+}
+
+TEST_F(MultiDrive, TrajectoryModeTakesOneLog) {
+  const Exit e = run("mapper", mapper("--log " + p("a.log") + " --log " + p("b.log") + " --out " + p("t.map") +
+                                      " --trajectory x.tum --trajectory-origin 1,2,3"));
+  EXPECT_EQ(e.code, 2);
+  EXPECT_NE(e.err.find("--trajectory maps one drive"), std::string::npos) << e.err;
+}
+
+}  // namespace
+}  // namespace umbra
