@@ -338,7 +338,7 @@ self_check:
 
 update:
   # --update: a drive of the old map is held by priors worth this many of its best-held frames (0: every frame by its full stored covariance) [frames] ([0.0, 1e+06])
-  prior_anchors: 2.0
+  prior_anchors: 20.0
   # --update: added to every stored position sigma of a prior (maps from a trajectory store zero) [m] ([0.0, 100.0])
   min_prior_sigma_m: 0.005
   # --update: added to every stored heading sigma of a prior [deg] ([0.0, 90.0])

@@ -12,8 +12,10 @@ struct UpdateConfig {
   /// GPS are held loosely. The old map's shape comes back from re-registering its scans
   /// (the front end, the loop closer and the dense pass run over the old frames too),
   /// its stored poses step to step standing in for its odometry. 0: each frame held by
-  /// its full marginal.
-  double prior_anchors = 2.0;
+  /// its full marginal. 20 chosen on the simulated city loop's map drives (seeds 1 and 2,
+  /// drive 2 added to the map of drive 1: RMSE 0.198 / 0.175 / 0.187 / 0.246 m for 2, 20,
+  /// 50, 200 against 0.17 m mapping both together).
+  double prior_anchors = 20.0;
   /// Floors added to the stored variances (a map made from a given trajectory stores
   /// zero covariances): the smallest uncertainty a prior claims.
   double min_prior_sigma_m = 0.005;
