@@ -336,14 +336,6 @@ self_check:
   # suspect when a frame's own position sigma (sqrt(var x + var y)) exceeds this [m] ([0.001, 1e+06])
   max_frame_sigma_m: 0.5
 
-update:
-  # --update: a drive of the old map is held by priors worth this many of its best-held frames (0: every frame by its full stored covariance) [frames] ([0.0, 1e+06])
-  prior_anchors: 20.0
-  # --update: added to every stored position sigma of a prior (maps from a trajectory store zero) [m] ([0.0, 100.0])
-  min_prior_sigma_m: 0.005
-  # --update: added to every stored heading sigma of a prior [deg] ([0.0, 90.0])
-  min_prior_sigma_deg: 0.05
-
 output:
   # width of the map picture (0: none) [px] ([0.0, 20000.0])
   picture_width_px: 1600

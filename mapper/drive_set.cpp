@@ -1,6 +1,7 @@
 #include "mapper/drive_set.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "geo/local_frame.hpp"
 
@@ -57,6 +58,28 @@ CollectedDrive totals(const DriveSet& set) {
     t.has_origin = t.has_origin || d.has_origin;
   }
   return t;
+}
+
+std::vector<MapFix> map_fixes(const DriveSet& set) {
+  std::vector<MapFix> out;
+  for (const mapping::GpsObservation& g : set.gps) {
+    int best = -1;
+    double best_dt = 0.0;
+    for (std::size_t k = 0; k < set.frames.size(); ++k) {
+      const mapping::KeyFrame& f = set.frames[k];
+      const double dt = std::abs(f.timestamp_s - g.timestamp_s);
+      if (f.drive == g.drive && (best < 0 || dt < best_dt)) best = static_cast<int>(k), best_dt = dt;
+    }
+    if (best < 0) continue;
+    MapFix m;
+    m.frame = static_cast<std::uint32_t>(best);
+    m.timestamp_s = g.timestamp_s;
+    m.position_m = g.position_m;
+    m.covariance = 0.5 * (g.covariance + g.covariance.transpose());
+    m.offset = set.frames[static_cast<std::size_t>(best)].odometry.between(g.odometry);
+    out.push_back(m);
+  }
+  return out;
 }
 
 std::vector<mapping::GpsResidual> drive_gps_residuals(const DriveSet& set, const std::vector<Pose2>& poses,

@@ -37,6 +37,10 @@ void add_drive(DriveSet* set, CollectedDrive&& drive, const std::string& label);
 /// The statistics of every log read, summed, for the summary.
 CollectedDrive totals(const DriveSet& set);
 
+/// The set's fixes as the map keeps them (Map::fixes): each on the frame of its drive
+/// nearest in time, with the odometry from that frame to the fix.
+std::vector<MapFix> map_fixes(const DriveSet& set);
+
 /// The GPS residuals of the self-check, each fix against the frames of its own drive.
 std::vector<mapping::GpsResidual> drive_gps_residuals(const DriveSet& set, const std::vector<Pose2>& poses,
                                                       const mapping::GpsAnchorConfig& config);

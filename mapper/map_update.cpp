@@ -48,6 +48,18 @@ void add_old_map(DriveSet* set, const Map& old, const std::string& path, const U
                            mapping::prior_covariance(std::max(scale, 1.0) * f.covariance, config.min_prior_sigma_m,
                                                      deg_to_rad(config.min_prior_sigma_deg))});
   }
+  // The fixes the old map was anchored by anchor it again (maps that kept them).
+  for (const MapFix& m : old.fixes) {
+    const MapFrame& f = old.frames[m.frame];
+    mapping::GpsObservation g;
+    g.timestamp_s = m.timestamp_s;
+    g.position_m = m.position_m;
+    g.covariance = m.covariance;
+    g.odometry = f.pose * m.offset;  // the loaded drive's odometry frame is the map frame
+    g.drive = static_cast<int>(f.drive);
+    set->gps.push_back(g);
+    ++set->fixes_per_drive[f.drive];
+  }
   set->loaded_drives = drives;
 }
 

@@ -15,7 +15,8 @@ namespace umbra::mapper {
 
 /// The frames of `old` become drives 0 .. D-1 of `set` (which must be empty), with their
 /// stored poses as odometry (identity alignment: they are already in the map frame) and
-/// as pose priors. `path` labels drives without a label of their own.
+/// as pose priors, and the fixes it kept (Map::fixes) as their drives' GPS. `path` labels
+/// drives without a label of their own.
 void add_old_map(DriveSet* set, const Map& old, const std::string& path, const UpdateConfig& config);
 
 }  // namespace umbra::mapper

@@ -32,7 +32,7 @@ struct Args {
   std::string out, poses, tum, picture, trajectory, trajectory_origin, dead_reckoning;
   io::BagTopics topics;
   std::vector<std::string> configs, sets;
-  bool print_config = false, lenient = false, no_picture = false, quiet = false;
+  bool print_config = false, lenient = false, no_picture = false, quiet = false, keep_fixes = false;
 };
 
 std::string default_picture_path(const std::string& map_path) {
@@ -182,6 +182,10 @@ int run(int argc, char** argv) {
             "uncertainty); its drives come first",
             &a.update);
   opt.value("out", "MAP", "map file to write (atomically) (required)", &a.out);
+  opt.flag("keep-fixes",
+           "keep the GPS fixes in the map (always with several drives), so that a later --update anchors its "
+           "frames again as this run did",
+           &a.keep_fixes);
   opt.value("poses", "CSV", "also write one row per map frame: timestamp,x,y,heading,latitude,longitude,...", &a.poses);
   opt.value("tum", "FILE", "also write the map frame poses as TUM", &a.tum);
   opt.value("dead-reckoning", "CSV", "also write the frames' dead-reckoned poses (odometry aligned by the entry GPS)",
@@ -247,6 +251,7 @@ int run(int argc, char** argv) {
                        drive.mounting, provenance_of(a, params, "optimised: Lu-Milios over ICP and GPS constraints"));
     dead_reckoning = result->initial_poses;
     if (drive.drives() > 1) map.drives = drive.labels;
+    if (drive.drives() > 1 || a.keep_fixes) map.fixes = map_fixes(drive);
     map.self_check =
         mapping::self_check(map, drive_gps_residuals(drive, result->poses, config.mapping.gps), config.self_check);
   }

@@ -50,13 +50,6 @@ config::ParamSet bind(MapperConfig& c) {
   config::bind(p, "gps", c.mapping.gps);
   config::bind(p, "optimizer", c.mapping.optimizer);
   bind_self_check(p, c.self_check);
-  p.add("update.prior_anchors", &c.update.prior_anchors, {0.0, 1e6}, "frames",
-        "--update: a drive of the old map is held by priors worth this many of its best-held frames (0: every "
-        "frame by its full stored covariance)");
-  p.add("update.min_prior_sigma_m", &c.update.min_prior_sigma_m, {0.0, 100.0}, "m",
-        "--update: added to every stored position sigma of a prior (maps from a trajectory store zero)");
-  p.add("update.min_prior_sigma_deg", &c.update.min_prior_sigma_deg, {0.0, 90.0}, "deg",
-        "--update: added to every stored heading sigma of a prior");
   p.add("output.picture_width_px", &c.picture_width_px, {0, 20000}, "px", "width of the map picture (0: none)");
   return p;
 }

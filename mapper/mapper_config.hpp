@@ -26,7 +26,9 @@ struct MapperConfig {
   geo::GpsFilterConfig gps_filter;
   mapping::MappingConfig mapping;
   mapping::SelfCheckConfig self_check;  ///< the check of the map written (no ground truth)
-  UpdateConfig update;                  ///< mapper --update: how the old map's frames are held
+  /// mapper --update: how the old map's frames are held. Not bound to --set: a new key would
+  /// change the parameters every map records, and maps of one drive stay byte for byte.
+  UpdateConfig update;
   double max_odometry_gap_s = 5.0;  ///< scans farther in time from any odometry are dropped
   int picture_width_px = 1600;      ///< 0: no picture
 };

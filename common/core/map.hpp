@@ -27,6 +27,16 @@ struct MapFrame {
   std::uint32_t drive = 0;
 };
 
+/// A GPS fix the map was anchored by, kept so that a later `mapper --update` anchors the
+/// map's frames again as the first solve did (its fixes are otherwise lost with the log).
+struct MapFix {
+  std::uint32_t frame = 0;   ///< index (not id) of the map frame nearest in time, same drive
+  double timestamp_s = 0.0;
+  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();     ///< map frame east, north
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();  ///< m^2
+  Pose2 offset;  ///< the robot at the fix's time, in the robot frame at that map frame (odometry)
+};
+
 struct Map {
   bool georeferenced = false;  ///< false: odometry frame, origin meaningless
   GeodeticPoint origin;        ///< of the east/north map frame
@@ -41,6 +51,9 @@ struct Map {
   /// A label per drive (the mapper's --log files) in a map made from several drives,
   /// the frames of drive d grouped together in time order; empty for one drive.
   std::vector<std::string> drives;
+  /// The fixes the map was anchored by (optional FIXS section): written for maps of
+  /// several drives and on request (mapper --keep-fixes); empty otherwise.
+  std::vector<MapFix> fixes;
 };
 
 }  // namespace umbra

@@ -78,6 +78,7 @@ Map assemble(MapInfo&& info, std::vector<MapFrame>&& frames, MapInfo* info_out) 
   map.provenance = info.provenance;
   map.self_check = info.self_check;
   map.drives = info.drive_labels;
+  map.fixes = info.fixes;
   if (info_out) *info_out = std::move(info);
   return map;
 }

@@ -40,6 +40,7 @@ struct MapInfo {
   /// of one drive.
   std::vector<std::string> drive_labels;
   std::vector<std::uint64_t> drive_frames;
+  std::vector<MapFix> fixes;  ///< the FIXS section, when the file has one
 };
 
 /// The complete file in memory. Throws std::invalid_argument naming the frame and field

@@ -31,6 +31,7 @@ inline constexpr std::uint32_t kTagFrames = make_tag("FRMS");
 inline constexpr std::uint32_t kTagEnd = make_tag("END ");
 inline constexpr std::uint32_t kTagSelfCheck = make_tag("QUAL");  ///< optional: the map's self-check
 inline constexpr std::uint32_t kTagDrives = make_tag("DRIV");  ///< version 2: the drive of every frame
+inline constexpr std::uint32_t kTagFixes = make_tag("FIXS");   ///< optional: the GPS fixes of the map
 
 /// Section flag bit 0: a reader that does not know the tag must reject the file.
 inline constexpr std::uint32_t kSectionCritical = 1;
@@ -97,6 +98,13 @@ struct DecodedDrives {
 DecodedDrives decode_drives(const std::vector<std::uint8_t>& payload, std::uint64_t frame_count,
                             const std::string& file);
 MapCheck check_drives(const Map& map);
+
+/// The FIXS section (io/map_fixes.cpp): u32 count, then per fix u32 frame index and f64
+/// timestamp, east, north, covariance xx, xy, yy, offset x, y, heading (76 bytes).
+std::vector<std::uint8_t> encode_fixes(const Map& map);
+std::vector<MapFix> decode_fixes(const std::vector<std::uint8_t>& payload, std::uint64_t frame_count,
+                                 const std::string& file);
+MapCheck check_fixes(const Map& map);
 
 /// What the decoder reads from: a file or memory, of a size known up front so that every
 /// length in the file can be checked against the bytes really there before allocating.

@@ -22,7 +22,10 @@ class Builder {
         priors_(priors), drives_(drives), config_(config), progress_(progress),
         front_(config.sequential, config.odometry_noise, config.icp, config.loops.correlative,
                config.icp_covariance_scale),
-        loops_(config.loops, config.dense, config.icp, config.icp_covariance_scale) {}
+        loops_(config.loops, config.dense, config.icp, config.icp_covariance_scale) {
+    if (!priors.empty()) has_prior_.assign(frames.size(), false);
+    for (const auto& p : priors) has_prior_[static_cast<std::size_t>(p.frame)] = true;
+  }
 
   MappingResult run();
 
@@ -50,6 +53,8 @@ class Builder {
   Network network_;
   const std::vector<GpsObservation> gps_;
   const std::vector<FramePrior>& priors_;
+  std::vector<bool> has_prior_;  // per frame
+  bool prior_at(int k) const { return !has_prior_.empty() && has_prior_[static_cast<std::size_t>(k)]; }
   const int drives_;
   const MappingConfig& config_;
   const ProgressCallback& progress_;
@@ -97,7 +102,10 @@ void Builder::build_network() {
   const auto windows = split_windows(gps_, config_.gps.window_gap_s);
   for (int k = 1; k < n; ++k) {
     report("registration", static_cast<std::size_t>(k), static_cast<std::size_t>(n));
-    loops_.travelled(front_.add_frame(k, config_.odometry_constraints, &network_));
+    // Frames of an earlier map: their stored poses step to step are no odometry (they
+    // already hold the registration the front end measures again), unless configured.
+    const bool odometry = config_.odometry_constraints && (config_.odometry_between_prior_frames || !prior_at(k));
+    loops_.travelled(front_.add_frame(k, odometry, &network_));
     bool resolve = config_.loops.enabled && loops_.close_loops(k, &network_);
     // A new GPS window (the exit of the blocked area) corrects the drift like a loop does.
     std::size_t seen = 0;

@@ -44,6 +44,9 @@ struct MappingConfig {
   bool calibrate_covariances = true;
   int calibration_rounds = 3;
   bool odometry_constraints = true;    ///< keep consecutive frames tied where registration fails
+  /// Frames with a pose prior (an earlier map's, mapper --update): their stored poses as
+  /// odometry constraints between consecutive frames.
+  bool odometry_between_prior_frames = false;
 };
 
 /// Progress of a long stage: (stage name, done, total).

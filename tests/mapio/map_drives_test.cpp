@@ -133,6 +133,36 @@ TEST(MapDrives, ReaderRejectsDriveRecordsThatDoNotFit) {
   EXPECT_NE(r4.find("drives in increasing order"), std::string::npos) << r4;
 }
 
+TEST(MapDrives, KeptFixesRoundTripInAnOptionalSection) {
+  Map map = three_drive_map();
+  MapFix f;
+  f.frame = 5;
+  f.timestamp_s = 1001.25;
+  f.position_m = {12.5, -3.25};
+  f.covariance << 4e-4, 1e-5, 1e-5, 5e-4;
+  f.offset = Pose2(0.3, -0.01, 0.002);
+  map.fixes = {f, f};
+  map.fixes[1].frame = 11;
+  const Bytes bytes = io::encode_map(map);
+  EXPECT_EQ(layout(bytes).section("FIXS").length, 4u + 2u * 76u);
+  const Map back = io::decode_map(bytes, "fixes.umap");
+  ASSERT_EQ(back.fixes.size(), 2u);
+  EXPECT_EQ(back.fixes[1].frame, 11u);
+  EXPECT_DOUBLE_EQ(back.fixes[0].timestamp_s, 1001.25);
+  EXPECT_DOUBLE_EQ(back.fixes[0].position_m.y(), -3.25);
+  EXPECT_DOUBLE_EQ(back.fixes[0].covariance(1, 0), 1e-5);
+  EXPECT_DOUBLE_EQ(back.fixes[0].offset.heading, 0.002);
+  // One drive with fixes: still version 1 (FIXS is optional: older readers skip it).
+  Map one = make_map(4, 3);
+  one.fixes = {f};
+  one.fixes[0].frame = 2;
+  const Bytes v1 = io::encode_map(one);
+  EXPECT_EQ(text(v1, 12), "UMBRA-MAP 1\n");
+  EXPECT_EQ(io::decode_map(v1, "v1.umap").fixes.size(), 1u);
+  map.fixes[1].frame = 12;  // no such frame
+  EXPECT_THROW(io::encode_map(map), std::invalid_argument);
+}
+
 TEST(MapDrives, UmbraMapInfoListsTheDrives) {
   const std::string dir = test_dir();
   io::write_map(dir + "three.umap", three_drive_map());

@@ -164,12 +164,16 @@ TEST_F(MultiDrive, ADriveThatSharesNoPlaceIsAnErrorNamingItsLog) {
 }
 
 TEST_F(MultiDrive, UpdateAddsADriveToAnExistingMap) {
-  ASSERT_EQ(run("mapper", mapper("--log " + p("a.log") + " --out " + p("old.map"))).code, 0);
+  ASSERT_EQ(run("mapper", mapper("--log " + p("a.log") + " --keep-fixes --out " + p("old.map"))).code, 0);
   const Map old = io::read_map(p("old.map"));
+  EXPECT_EQ(old.fixes.size(), 24u);  // kept: the update anchors the old frames by them again
   const Exit e = run("mapper", mapper("--update " + p("old.map") + " --log " + p("b.log") + " --out " + p("new.map") +
                                       " --poses " + p("new.csv")));
   ASSERT_EQ(e.code, 0) << e.err;
+  EXPECT_NE(e.err.find("drive 0  " + std::to_string(old.frames.size()) + " frames, 24 GPS fixes"), std::string::npos)
+      << e.err;
   const Map updated = io::read_map(p("new.map"));
+  EXPECT_EQ(updated.fixes.size(), 48u);  // several drives: the fixes of both, for the next update
   ASSERT_EQ(updated.drives.size(), 2u);
   EXPECT_EQ(updated.drives[0], p("old.map"));
   EXPECT_EQ(updated.drives[1], p("b.log"));
