@@ -59,6 +59,7 @@ void print_provenance(std::ostream& out, const io::MapInfo& info) {
 
 /// "drives         1 (one drive)" or a line per drive: index, frames, label.
 void print_drives(std::ostream& out, const io::MapInfo& info) {
+  if (!info.fixes.empty()) out << "gps fixes      " << info.fixes.size() << " kept (an --update anchors the frames by them)\n";
   if (info.drive_labels.empty()) {
     out << "drives         1\n";
     return;
@@ -198,6 +199,7 @@ std::string json(const std::string& path, const io::MapInfo& info, const MapSumm
   j.end_object();
   j.field("frame_count", info.frame_count);
   j.field("point_count", info.point_count);
+  j.field("kept_fixes", static_cast<std::uint64_t>(info.fixes.size()));
   j.begin_array("drives");  // one object per drive; a map of one drive: one, unlabelled
   for (std::size_t d = 0; d < std::max<std::size_t>(1, info.drive_labels.size()); ++d) {
     j.begin_object();
