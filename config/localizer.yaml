@@ -232,6 +232,14 @@ recovery:
   max_window_m: 16.0
   # a search that went this far from where it began takes a new anchor [m] ([0.0, 1e+06])
   reanchor_distance_m: 50.0
+  # the map grid of a search is built this much wider than it needs and kept for the next searches [m] ([0.0, 1000.0])
+  grid_margin_m: 3.0
+  # the map grid's memory is reserved at load time for search windows up to this (+-); wider ones allocate [m] ([0.0, 1000.0])
+  grid_reserve_window_m: 4.0
+  # a new search first verifies the prediction itself (ICP with the re-acquisition tests, no grid) (true | false)
+  probe_prediction: true
+  # a search that computed at most this many candidate scores verifies its hit on the same scan (else the next) [scores] ([0.0, 1e+09])
+  verify_at_once_max_evaluations: 3000
   # ICP prior sigma about a correlative hit [m] ([0.001, 100.0])
   refine_sigma_translation_m: 0.2
   # ... and its rotation [rad] ([1e-04, 3.2])
@@ -254,6 +262,8 @@ heading_search:
   min_translation_m: 1.5
   # ... at most this, +- [m] ([0.01, 1000.0])
   max_translation_m: 12.0
+  # the map grid about the start position is built this much wider than a search needs and kept (one build, searches on the next scans) [m] ([0.0, 1000.0])
+  grid_margin_m: 3.0
   # a heading hit must also meet recovery.max_sigma_translation_m / _rotation_rad (off: not degenerate is enough) (true | false)
   bounded_covariance: false
   # a fix farther than this many 1-sigmas from an unconfirmed heading hit undoes it ... ([0.1, 1000.0])

@@ -87,6 +87,14 @@ void bind(ParamSet& p, const std::string& prefix, localization::RecoveryConfig& 
         "cap of the translation window once grown by the lever arm of the heading hypotheses");
   p.add(k + "reanchor_distance_m", &c.reanchor_distance_m, {0.0, 1e6}, "m",
         "a search that went this far from where it began takes a new anchor");
+  p.add(k + "grid_margin_m", &c.grid_margin_m, {0.0, 1000.0}, "m",
+        "the map grid of a search is built this much wider than it needs and kept for the next searches");
+  p.add(k + "grid_reserve_window_m", &c.grid_reserve_window_m, {0.0, 1000.0}, "m",
+        "the map grid's memory is reserved at load time for search windows up to this (+-); wider ones allocate");
+  p.add(k + "probe_prediction", &c.probe_prediction,
+        "a new search first verifies the prediction itself (ICP with the re-acquisition tests, no grid)");
+  p.add(k + "verify_at_once_max_evaluations", &c.verify_at_once_max_evaluations, {0, 1000000000}, "scores",
+        "a search that computed at most this many candidate scores verifies its hit on the same scan (else the next)");
   p.add(k + "refine_sigma_translation_m", &c.refine_sigma_translation_m, {0.001, 100.0}, "m",
         "ICP prior sigma about a correlative hit");
   p.add(k + "refine_sigma_rotation_rad", &c.refine_sigma_rotation_rad, {0.0001, 3.2}, "rad", "... and its rotation");
@@ -107,6 +115,8 @@ void bind(ParamSet& p, const std::string& prefix, localization::HeadingSearchCon
         "translation window: this many 1-sigmas of the start position (plus the path since times the half-width)");
   p.add(k + "min_translation_m", &c.min_translation_m, {0.01, 1000.0}, "m", "... at least this, +-");
   p.add(k + "max_translation_m", &c.max_translation_m, {0.01, 1000.0}, "m", "... at most this, +-");
+  p.add(k + "grid_margin_m", &c.grid_margin_m, {0.0, 1000.0}, "m",
+        "the map grid about the start position is built this much wider than a search needs and kept (one build, searches on the next scans)");
   p.add(k + "bounded_covariance", &c.bounded_covariance,
         "a heading hit must also meet recovery.max_sigma_translation_m / _rotation_rad (off: not degenerate is enough)");
   p.add(k + "fix_gate_sigmas", &c.fix_gate_sigmas, {0.1, 1000.0}, "",

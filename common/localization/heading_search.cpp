@@ -24,27 +24,50 @@ double HeadingSearch::part_heading(int k) const {
   return wrap_angle(-kPi + (2.0 * k + 1.0) * half);
 }
 
-HeadingSearchStep HeadingSearch::step(const MapMatcher& matcher, const MapCloud& cloud, const ScanPoints& scan,
-                                      const Pose2& odometry) {
+HeadingSearchStep HeadingSearch::step(const MapMatcher& matcher, const MapCloud& cloud, SearchGrid* grid,
+                                      const ScanPoints& scan, const Pose2& odometry) {
   HeadingSearchStep s;
   if (scan.empty()) return s;
-  s.part = next_;
-  next_ = (next_ + 1) % parts_;
+  if (pending_) {  // last scan's hit, moved by the odometry since, verified with this scan
+    pending_ = false;
+    s.part = pending_part_;
+    s.window_m = pending_window_m_;
+    s.search = pending_search_;
+    s.found = s.verified_hit = true;
+    const Pose2 guess = pending_search_.pose.compose(pending_odometry_.between(odometry));
+    s.match = verify_hit(matcher, scan, guess, recovery_, &s.recovered, config_.bounded_covariance);
+    return s;
+  }
   const double half = kPi / parts_;
   // The robot at the anchor with the part's heading, moved by the odometry since.
   const Pose2 since = odometry_.between(odometry);
-  const Pose2 centre = Pose2(position_.x(), position_.y(), part_heading(s.part)).compose(since);
+  const Pose2 centre = Pose2(position_.x(), position_.y(), part_heading(next_)).compose(since);
   const double lever = std::hypot(since.x, since.y);
   s.window_m = std::clamp(config_.position_sigmas * sigma_m_ + lever * half, config_.min_translation_m,
                           config_.max_translation_m);
+  // The map the search needs: as far as the source reaches about the robot, plus the
+  // window; its grid is this scan's work when the kept one does not cover it (near the
+  // anchor one grid serves every part).
   const double reach = recovery_.correlative.max_source_range_m + s.window_m + 1.0;
-  const ScanPoints reference = cloud.within(centre.translation(), reach);
-  if (static_cast<int>(reference.size()) < recovery_.min_reference_points) return s;
+  const bool build = !grid->covers(centre.translation(), reach);
+  if (build) grid->build(cloud, centre.translation(), reach, config_.grid_margin_m, recovery_.correlative);
+  s.built_grid = build;
+  const bool searchable = static_cast<int>(grid->points()) >= recovery_.min_reference_points;
+  if (build && searchable) return s;  // searched on the next scan
+  s.part = next_;
+  next_ = (next_ + 1) % parts_;
+  if (!searchable) return s;
   s.searched = true;
-  s.search = registration::correlative_match(reference, scan, centre, {s.window_m, half}, recovery_.correlative);
+  s.search = registration::correlative_match(grid->grid(), scan, centre, {s.window_m, half}, recovery_.correlative);
   if (!s.search.found) return s;
-  s.found = true;
-  s.match = verify_hit(matcher, scan, s.search.pose, recovery_, &s.recovered, config_.bounded_covariance);
+  // The hit is refined and verified on the next scan (this one has done its search),
+  // always: over the whole circle a place that looks alike is likelier than about a
+  // prediction, and a second scan, moved by the odometry, rarely fits it as well.
+  s.found = pending_ = true;
+  pending_search_ = s.search;
+  pending_odometry_ = odometry;
+  pending_part_ = s.part;
+  pending_window_m_ = s.window_m;
   return s;
 }
 

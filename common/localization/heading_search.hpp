@@ -7,7 +7,11 @@
 // the explicit position) with the odometry reading at its time; a heading hypothesis
 // turns the odometry path travelled since the anchor about it (recovery.hpp's
 // search_centre), and the translation window grows with that path's lever arm times
-// the part's half-width. A hit is refined and verified by ICP against the nearest map
+// the part's half-width. The likelihood grid of the map about the anchor is built on
+// one scan and kept (search_grid.hpp); a scan builds it, or searches one part in it, or
+// refines and verifies the last scan's hit (moved by the odometry since), never two of
+// these, so no scan pays for more than one piece of the search (a new anchor beyond the
+// grid's margin builds a new grid). A hit is refined and verified by ICP against the nearest map
 // frames with the recovery's tests (verify_hit); the localizer then confirms it on the
 // next scans before it reports `matched`.
 #include <Eigen/Core>
@@ -16,6 +20,7 @@
 #include "localization/map_cloud.hpp"
 #include "localization/map_matcher.hpp"
 #include "localization/recovery.hpp"
+#include "localization/search_grid.hpp"
 
 namespace umbra::localization {
 
@@ -24,6 +29,9 @@ struct HeadingSearchConfig {
   double position_sigmas = 3.0;       ///< translation window: this many position 1-sigmas ...
   double min_translation_m = 1.5;     ///< ... at least this (the map can be off by that much) ...
   double max_translation_m = 12.0;    ///< ... at most this (with the lever arm)
+  /// The map's likelihood grid about the anchor is built this much wider than a search
+  /// needs, and kept while the anchor (new fixes) and the window stay inside it.
+  double grid_margin_m = 3.0;
   /// A hit must also have its ICP 1-sigmas within the recovery's max_sigma_*; off, it
   /// must only not be degenerate (open halls: one member's loose heading inflates the
   /// combination's covariance) and the probation and the fixes confirm it.
@@ -37,8 +45,10 @@ struct HeadingSearchConfig {
 };
 
 struct HeadingSearchStep {
+  bool built_grid = false;  ///< the scan built the map grid about the anchor (no search: the next scans search)
   bool searched = false;   ///< a correlative search ran
-  bool found = false;      ///< it found a candidate above its minimum score
+  bool found = false;      ///< it found a candidate above its minimum score (this scan or, verified_hit, the last)
+  bool verified_hit = false;  ///< the scan verified the last scan's candidate (match, recovered valid)
   bool recovered = false;  ///< the candidate verified (verify_hit)
   int part = -1;           ///< the heading part searched
   double window_m = 0.0;   ///< translation half-width
@@ -52,16 +62,19 @@ class HeadingSearch {
   /// A new position: the robot at `position` (map frame) with 1-sigma `sigma_m` when the
   /// odometry read `odometry`. Keeps the place in the heading sweep.
   void set_anchor(const Eigen::Vector2d& position, double sigma_m, const Pose2& odometry);
-  /// Back to the first heading part, no guess.
-  void restart() { next_ = 0, has_guess_ = false; }
+  /// Back to the first heading part, no guess, no hit pending.
+  void restart() { next_ = 0, has_guess_ = false, pending_ = false; }
   /// The heading part the next step searches.
   int next_part() const { return next_; }
   /// A guess of the odometry frame's heading in the map (map heading = odometry heading
   /// + offset; a tentative GPS fit): the reported heading, and the first time, the part
   /// holding it is searched next.
   void set_heading_guess(double offset_rad);
-  /// One search of the next heading part for the scan taken at `odometry`.
-  HeadingSearchStep step(const MapMatcher& matcher, const MapCloud& cloud, const ScanPoints& scan,
+  /// One piece of the search for the scan taken at `odometry`: the verification of the
+  /// last scan's hit when one is pending, else the build of the map grid about the
+  /// anchor when it is missing or does not cover the search, else the search of the
+  /// next heading part.
+  HeadingSearchStep step(const MapMatcher& matcher, const MapCloud& cloud, SearchGrid* grid, const ScanPoints& scan,
                          const Pose2& odometry);
   /// The pose estimate at `odometry`: without a guess the anchor with the odometry's
   /// heading (unknown); with one, the anchor at the guessed heading moved by the
@@ -83,6 +96,11 @@ class HeadingSearch {
   Pose2 odometry_;
   bool has_guess_ = false;
   double guess_offset_rad_ = 0.0;
+  bool pending_ = false;  ///< a hit found last scan, to verify
+  registration::CorrelativeResult pending_search_;
+  Pose2 pending_odometry_;
+  int pending_part_ = -1;
+  double pending_window_m_ = 0.0;
 };
 
 }  // namespace umbra::localization

@@ -25,7 +25,11 @@ Localizer::Localizer(const Map& map, const LocalizerConfig& config)
       heading_search_(config.heading_search, config.recovery),
       mounting_(map.mounting),
       ukf_(config.ukf, config.calibration, config.matcher.unobserved_sigma_m),
-      fallback_(ukf_) {}
+      fallback_(ukf_) {
+  // The storage of the searches' map grid (the reach of a search, see recovery.cpp).
+  const RecoveryConfig& rc = config.recovery;
+  grid_.reserve(rc.correlative.max_source_range_m + rc.grid_reserve_window_m + 1.0 + rc.grid_margin_m, rc.correlative);
+}
 
 void Localizer::initialize(const Pose2& pose, const Eigen::Matrix3d& covariance, const Pose2& odometry) {
   ukf_.reset(pose, covariance);
@@ -167,7 +171,7 @@ void Localizer::record(const MapMatch& m, ScanResult* r) {
 
 void Localizer::search_heading(const Pose2& odometry, ScanResult* r) {
   r->searching = r->heading_search = true;
-  const HeadingSearchStep s = heading_search_.step(*matcher_, cloud_, points_, odometry);
+  const HeadingSearchStep s = heading_search_.step(*matcher_, cloud_, &grid_, points_, odometry);
   r->searched = s.searched;
   r->search_window_m = s.window_m;
   r->search_score = s.found ? s.search.score : 0.0;
@@ -190,7 +194,7 @@ void Localizer::search_heading(const Pose2& odometry, ScanResult* r) {
 
 void Localizer::search(ScanResult* r) {
   r->searching = true;
-  const RecoveryAttempt a = recovery_.step(*matcher_, cloud_, points_, ukf_.pose());
+  const RecoveryAttempt a = recovery_.step(*matcher_, cloud_, &grid_, points_, matcher_->prior(ukf_.pose(), ukf_.pose_covariance()));
   r->searched = a.searched;
   r->search_window_m = a.window.window.translation_m;
   r->search_score = a.search.found ? a.search.score : 0.0;

@@ -32,6 +32,10 @@
 // estimate it had before the jump (propagated meanwhile) and the search goes on. Places that look
 // alike (a building's repeated rooms, corridors crossing at right angles) can give a
 // verified single-scan hit; they rarely survive several scans of motion.
+// Both searches are spread over scans: a scan builds the map's likelihood grid about the
+// search (kept while it covers the next ones, search_grid.hpp), or searches one window
+// or heading part, or verifies the last scan's hit, never more than one of these, so
+// the latency of a searching scan stays that of one piece.
 // Scans that cannot be matched (NaN ranges, no returns, too few points) only predict; a
 // scan whose time does not advance is dropped and changes nothing.
 // A start that knows the position but not the heading (initialize_position: GPS fixes
@@ -207,6 +211,7 @@ class Localizer {
   LocalizerConfig config_;
   std::unique_ptr<MapMatcher> matcher_;
   MapCloud cloud_;
+  SearchGrid grid_;  ///< the map grid the recovery and the heading search share (one runs per scan)
   Recovery recovery_;
   HeadingSearch heading_search_;
   bool heading_unknown_ = false;    ///< started by position alone, no hit yet

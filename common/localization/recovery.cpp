@@ -55,34 +55,70 @@ MapMatch verify_hit(const MapMatcher& matcher, const ScanPoints& scan, const Pos
   prior.guess = guess;
   prior.sigma_translation_m = c.refine_sigma_translation_m;
   prior.sigma_rotation_rad = c.refine_sigma_rotation_rad;
-  const std::vector<FrameCandidate> candidates = matcher.candidates(scan, guess);
+  return verify_hit(matcher, scan, prior, c, recovered, bounded_covariance);
+}
+
+MapMatch verify_hit(const MapMatcher& matcher, const ScanPoints& scan, const registration::IcpPrior& prior,
+                    const RecoveryConfig& c, bool* recovered, bool bounded_covariance) {
+  const std::vector<FrameCandidate> candidates = matcher.candidates(scan, prior.guess);
   MapMatch m = matcher.match(scan, candidates, prior, c.min_inlier_ratio);
   const int needed = std::min<int>(c.min_agreeing_frames, static_cast<int>(candidates.size()));
   *recovered = m.verified && m.frames_fused >= needed && !m.icp.degenerate && (!bounded_covariance || constrained(m, c));
   return m;
 }
 
-RecoveryAttempt Recovery::step(const MapMatcher& matcher, const MapCloud& cloud, const ScanPoints& scan,
-                               const Pose2& predicted) {
+RecoveryAttempt Recovery::step(const MapMatcher& matcher, const MapCloud& cloud, SearchGrid* grid,
+                               const ScanPoints& scan, const registration::IcpPrior& prediction) {
+  const Pose2& predicted = prediction.guess;
   RecoveryAttempt a;
   if (scan.empty()) return a;
+  if (pending_) {  // last scan's hit, moved by the odometry (the prediction) since, verified with this scan
+    pending_ = false;
+    a.window = pending_window_;
+    a.search = pending_search_;
+    a.found = a.verified_hit = true;
+    a.match = verify_hit(matcher, scan, pending_search_.pose.compose(pending_predicted_.between(predicted)), config_,
+                         &a.recovered);
+    return a;
+  }
   if (!has_anchor_ || translation_distance(anchor_, predicted) > config_.reanchor_distance_m)
     anchor_ = predicted, has_anchor_ = true;
+  if (!probed_ && config_.probe_prediction) {  // a new search: the prediction itself first
+    probed_ = true;
+    a.found = a.verified_hit = true;
+    a.search.pose = predicted;
+    a.match = verify_hit(matcher, scan, prediction, config_, &a.recovered);
+    return a;
+  }
   a.window = schedule_[next_];
-  next_ = next_ + 1 < schedule_.size() ? next_ + 1 : last_round_begin_;
   const double lever = translation_distance(anchor_, predicted);
   a.window.window.translation_m =
       std::min(config_.max_window_m, a.window.window.translation_m + lever * a.window.window.rotation_rad);
-  // The map around the prediction: as far as the source reaches, plus the window.
+  // The map around the prediction: as far as the source reaches, plus the window; its
+  // grid is this scan's work when the kept one does not cover it.
   const double reach = config_.correlative.max_source_range_m + a.window.window.translation_m + 1.0;
   const Pose2 centre = search_centre(anchor_, predicted, a.window.heading_offset_rad);
-  const ScanPoints reference = cloud.within(centre.translation(), reach);
-  if (static_cast<int>(reference.size()) < config_.min_reference_points) return a;
+  const bool build = !grid->covers(centre.translation(), reach);
+  if (build) grid->build(cloud, centre.translation(), reach, config_.grid_margin_m, config_.correlative);
+  a.built_grid = build;
+  const bool searchable = static_cast<int>(grid->points()) >= config_.min_reference_points;
+  if (build && searchable) return a;  // searched on the next scan
+  next_ = next_ + 1 < schedule_.size() ? next_ + 1 : last_round_begin_;
+  if (!searchable) return a;
   a.searched = true;
-  a.search = registration::correlative_match(reference, scan, centre, a.window.window, config_.correlative);
+  a.search = registration::correlative_match(grid->grid(), scan, centre, a.window.window, config_.correlative);
   if (!a.search.found) return a;
   a.found = true;
-  a.match = verify_hit(matcher, scan, a.search.pose, config_, &a.recovered);
+  if (a.search.evaluated <= static_cast<long>(config_.verify_at_once_max_evaluations)) {  // a cheap search: verified at once
+    a.verified_hit = true;
+    a.match = verify_hit(matcher, scan, a.search.pose, config_, &a.recovered);
+    return a;
+  }
+  // The hit is refined and verified on the next scan (this one has done its search).
+  pending_ = true;
+  pending_search_ = a.search;
+  pending_predicted_ = predicted;
+  pending_window_ = a.window;
   return a;
 }
 

@@ -68,34 +68,19 @@ std::vector<Eigen::Vector2d> thinned_source(const ScanPoints& source, const Corr
   return out;
 }
 
-}  // namespace
-
-CorrelativeResult correlative_match(const ScanPoints& reference, const ScanPoints& source, const Pose2& guess,
-                                    const SearchWindow& window, const CorrelativeConfig& config) {
+// The search of a grid that covers the window (section "branch and bound" above); the
+// resolution and levels are the grid's.
+CorrelativeResult search_grid(const LikelihoodGrid& grid, const std::vector<Eigen::Vector2d>& src, const Pose2& guess,
+                              const SearchWindow& window, const CorrelativeConfig& config) {
   CorrelativeResult result;
   result.pose = guess;
-  const std::vector<Eigen::Vector2d> src = thinned_source(source, config);
-  if (reference.empty() || src.empty()) return result;
-
-  // The grid covers the source's footprint at the guess, grown by the window.
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = Eigen::Vector2d::Constant(-1e300);
   double max_range = 0.0;
-  for (const auto& p : src) {
-    const Eigen::Vector2d q = guess.transform(p);
-    lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
-    max_range = std::max(max_range, p.norm());
-  }
-  const double margin = window.translation_m + window.rotation_rad * max_range + 3.0 * config.sigma_m;
-  lo -= Eigen::Vector2d::Constant(margin), hi += Eigen::Vector2d::Constant(margin);
-  std::vector<Eigen::Vector2d> ref;
-  for (const auto& p : reference.points)
-    if (p.x() >= lo.x() && p.y() >= lo.y() && p.x() <= hi.x() && p.y() <= hi.y()) ref.push_back(p);
-  const int levels = std::max(1, config.levels);
-  const LikelihoodGrid grid(ref, lo, hi, config.resolution_m, config.sigma_m, levels);
-
+  for (const auto& p : src) max_range = std::max(max_range, p.norm());
+  const int levels = grid.levels();
+  const double res = grid.resolution();
   // Angular step: the farthest point moves about one cell (Olson's rule).
-  const double step = max_range > config.resolution_m
-                          ? std::acos(std::clamp(1.0 - 0.5 * (config.resolution_m * config.resolution_m) /
+  const double step = max_range > res
+                          ? std::acos(std::clamp(1.0 - 0.5 * (res * res) /
                                                            (max_range * max_range), -1.0, 1.0))
                           : window.rotation_rad;
   const int half_rot = step > 0.0 ? static_cast<int>(std::ceil(window.rotation_rad / step)) : 0;
@@ -111,7 +96,7 @@ CorrelativeResult correlative_match(const ScanPoints& reference, const ScanPoint
     angles.push_back(r * step);
   }
   result.rotations = static_cast<int>(cells.size());
-  const int window_cells = static_cast<int>(std::ceil(window.translation_m / config.resolution_m));
+  const int window_cells = static_cast<int>(std::ceil(window.translation_m / res));
   Search search(grid, cells, window_cells);
 
   // Top-level candidates over the whole window, best first.
@@ -138,9 +123,45 @@ CorrelativeResult correlative_match(const ScanPoints& reference, const ScanPoint
   if (best.score <= config.min_score * n) return result;
   result.found = true;
   result.score = best.score / n;
-  result.pose = Pose2(guess.x + best.dx * config.resolution_m, guess.y + best.dy * config.resolution_m,
+  result.pose = Pose2(guess.x + best.dx * res, guess.y + best.dy * res,
                       wrap_angle(guess.heading + angles[static_cast<std::size_t>(best.rotation)]));
   return result;
+}
+
+}  // namespace
+
+CorrelativeResult correlative_match(const ScanPoints& reference, const ScanPoints& source, const Pose2& guess,
+                                    const SearchWindow& window, const CorrelativeConfig& config) {
+  CorrelativeResult result;
+  result.pose = guess;
+  const std::vector<Eigen::Vector2d> src = thinned_source(source, config);
+  if (reference.empty() || src.empty()) return result;
+
+  // The grid covers the source's footprint at the guess, grown by the window.
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = Eigen::Vector2d::Constant(-1e300);
+  double max_range = 0.0;
+  for (const auto& p : src) {
+    const Eigen::Vector2d q = guess.transform(p);
+    lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+    max_range = std::max(max_range, p.norm());
+  }
+  const double margin = window.translation_m + window.rotation_rad * max_range + 3.0 * config.sigma_m;
+  lo -= Eigen::Vector2d::Constant(margin), hi += Eigen::Vector2d::Constant(margin);
+  std::vector<Eigen::Vector2d> ref;
+  for (const auto& p : reference.points)
+    if (p.x() >= lo.x() && p.y() >= lo.y() && p.x() <= hi.x() && p.y() <= hi.y()) ref.push_back(p);
+  const int levels = std::max(1, config.levels);
+  const LikelihoodGrid grid(ref, lo, hi, config.resolution_m, config.sigma_m, levels);
+  return search_grid(grid, src, guess, window, config);
+}
+
+CorrelativeResult correlative_match(const LikelihoodGrid& grid, const ScanPoints& source, const Pose2& guess,
+                                    const SearchWindow& window, const CorrelativeConfig& config) {
+  CorrelativeResult result;
+  result.pose = guess;
+  const std::vector<Eigen::Vector2d> src = thinned_source(source, config);
+  if (src.empty()) return result;
+  return search_grid(grid, src, guess, window, config);
 }
 
 }  // namespace umbra::registration

@@ -9,6 +9,7 @@
 
 #include "core/pose2.hpp"
 #include "core/scan_points.hpp"
+#include "registration/likelihood_grid.hpp"
 
 namespace umbra::registration {
 
@@ -36,6 +37,14 @@ struct CorrelativeResult {
 };
 
 CorrelativeResult correlative_match(const ScanPoints& reference, const ScanPoints& source, const Pose2& guess,
+                                    const SearchWindow& window, const CorrelativeConfig& config);
+
+/// The same search in a likelihood grid built beforehand (its resolution and pyramid
+/// levels are used; config.resolution_m, sigma_m and levels are not): several searches
+/// about one place (the localizer's heading search, one part of the circle per scan)
+/// share one grid. The grid must cover the source at every pose of the window; cells
+/// outside it score nothing.
+CorrelativeResult correlative_match(const LikelihoodGrid& grid, const ScanPoints& source, const Pose2& guess,
                                     const SearchWindow& window, const CorrelativeConfig& config);
 
 }  // namespace umbra::registration

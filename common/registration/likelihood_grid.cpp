@@ -6,13 +6,22 @@
 namespace umbra::registration {
 
 LikelihoodGrid::LikelihoodGrid(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& min,
-                               const Eigen::Vector2d& max, double resolution_m, double sigma_m, int levels)
-    : resolution_(resolution_m), origin_(min) {
+                               const Eigen::Vector2d& max, double resolution_m, double sigma_m, int levels) {
+  rebuild(points, min, max, resolution_m, sigma_m, levels);
+  std::vector<float>().swap(scratch_);  // a grid built once keeps no scratch memory
+}
+
+void LikelihoodGrid::rebuild(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& min,
+                             const Eigen::Vector2d& max, double resolution_m, double sigma_m, int levels) {
+  resolution_ = resolution_m;
+  origin_ = min;
   width_ = std::max(1, static_cast<int>(std::ceil((max.x() - min.x()) / resolution_m)) + 1);
   height_ = std::max(1, static_cast<int>(std::ceil((max.y() - min.y()) / resolution_m)) + 1);
   const std::size_t w = static_cast<std::size_t>(width_);
   const std::size_t n = w * static_cast<std::size_t>(height_);
-  std::vector<float> base(n, 0.0f);
+  level_.resize(static_cast<std::size_t>(std::max(1, levels)));
+  std::vector<float>& base = level_[0];
+  base.assign(n, 0.0f);
   const int reach = std::max(1, static_cast<int>(std::ceil(3.0 * sigma_m / resolution_m)));
   // exp(-d^2 / 2 sigma^2) tabulated over d^2 in cell units, out to the stamp's corner.
   const double max_d2 = 2.0 * (reach + 1.0) * (reach + 1.0);
@@ -37,22 +46,35 @@ LikelihoodGrid::LikelihoodGrid(const std::vector<Eigen::Vector2d>& points, const
       }
     }
   }
-  level_.push_back(std::move(base));
   // Level l: maximum over the 2^l x 2^l block whose lower-left cell is (x, y): the
   // maximum of level l-1 at x and x + 2^(l-1), then likewise in y (separable).
-  std::vector<float> tmp(n);
+  std::vector<float>& tmp = scratch_;
+  tmp.resize(n);
+  const std::size_t h = static_cast<std::size_t>(height_);
   for (int l = 1; l < levels; ++l) {
     const std::size_t half = static_cast<std::size_t>(1) << (l - 1);
-    const auto& prev = level_.back();
-    for (std::size_t y = 0; y < static_cast<std::size_t>(height_); ++y)
-      for (std::size_t x = 0; x < w; ++x)
-        tmp[y * w + x] = x + half < w ? std::max(prev[y * w + x], prev[y * w + x + half]) : prev[y * w + x];
-    std::vector<float> next(n);
-    for (std::size_t y = 0; y < static_cast<std::size_t>(height_); ++y)
-      for (std::size_t x = 0; x < w; ++x)
-        next[y * w + x] = y + half < static_cast<std::size_t>(height_) ? std::max(tmp[y * w + x], tmp[(y + half) * w + x])
-                                                                       : tmp[y * w + x];
-    level_.push_back(std::move(next));
+    const float* prev = level_[static_cast<std::size_t>(l - 1)].data();
+    // Row by row, the cells with a partner half a block to the right, then the rest
+    // (plain loops the compiler vectorises).
+    const std::size_t split = std::min(half, w);
+    for (std::size_t y = 0; y < h; ++y) {
+      const float* in = prev + y * w;
+      float* out = tmp.data() + y * w;
+      for (std::size_t x = 0; x + split < w; ++x) out[x] = std::max(in[x], in[x + half]);
+      for (std::size_t x = w - split; x < w; ++x) out[x] = in[x];
+    }
+    std::vector<float>& next_level = level_[static_cast<std::size_t>(l)];
+    next_level.resize(n);
+    float* next = next_level.data();
+    const std::size_t rows = std::min(half, h);
+    for (std::size_t y = 0; y + rows < h; ++y) {
+      const float* a = tmp.data() + y * w;
+      const float* b = a + half * w;
+      float* out = next + y * w;
+      for (std::size_t x = 0; x < w; ++x) out[x] = std::max(a[x], b[x]);
+    }
+    std::copy(tmp.begin() + static_cast<std::ptrdiff_t>((h - rows) * w), tmp.begin() + static_cast<std::ptrdiff_t>(n),
+              next + (h - rows) * w);
   }
 }
 

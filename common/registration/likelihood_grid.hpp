@@ -10,10 +10,17 @@ namespace umbra::registration {
 
 class LikelihoodGrid {
  public:
+  /// An empty grid (one cell, zero), to be rebuilt.
+  LikelihoodGrid() = default;
   /// Covers `min`..`max` (reference frame, m) at `resolution_m`; `levels` pyramid levels
   /// (level l: maximum over 2^l x 2^l blocks of level 0).
   LikelihoodGrid(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& min, const Eigen::Vector2d& max,
                  double resolution_m, double sigma_m, int levels);
+  /// The same construction in this grid's storage: a grid rebuilt again and again (the
+  /// localizer's searches) allocates and first-touches its memory once, which on a busy
+  /// machine costs more than filling it.
+  void rebuild(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& min, const Eigen::Vector2d& max,
+               double resolution_m, double sigma_m, int levels);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -30,10 +37,11 @@ class LikelihoodGrid {
   }
 
  private:
-  double resolution_;
-  Eigen::Vector2d origin_;
-  int width_ = 0, height_ = 0;
-  std::vector<std::vector<float>> level_;
+  double resolution_ = 1.0;
+  Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
+  int width_ = 1, height_ = 1;
+  std::vector<std::vector<float>> level_ = {std::vector<float>(1, 0.0f)};
+  std::vector<float> scratch_;  ///< the pyramid's separable pass
 };
 
 }  // namespace umbra::registration

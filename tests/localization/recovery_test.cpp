@@ -42,6 +42,7 @@ TEST(RecoverySchedule, WidensToTheFullCircleInPartsNearestFirst) {
 
 TEST(RecoverySchedule, RepeatsTheWidestRound) {
   RecoveryConfig c;
+  c.probe_prediction = false;  // the schedule alone
   Recovery r(c);
   const std::size_t n = r.schedule().size();
   const int last_round = r.schedule().back().round;
@@ -56,8 +57,9 @@ TEST(RecoverySchedule, RepeatsTheWidestRound) {
   map.frames.push_back({});
   map.frames[0].scan = scan;
   const MapMatcher matcher(map, MapMatcherConfig{});
+  SearchGrid grid;
   for (std::size_t k = 0; k < n + 3; ++k) {
-    const RecoveryAttempt a = r.step(matcher, empty, scan, Pose2());
+    const RecoveryAttempt a = r.step(matcher, empty, &grid, scan, registration::IcpPrior{});
     EXPECT_FALSE(a.searched);  // no map points around
   }
   EXPECT_EQ(r.position(), first_of_last + 3);
