@@ -185,6 +185,12 @@ fusion:
   untrusted_sigma_m: 1000.0
   # ... and of its heading [rad] ([1.0, 1e+09])
   untrusted_sigma_rad: 1000.0
+  # a match constraining a direction where the prediction's 1-sigma is above this ... [m] ([0.0, 1e+06])
+  new_direction_sigma_m: 0.25
+  # ... and moving the estimate along it by more than this many of those sigmas ... ([0.0, 1e+06])
+  new_direction_max_sigmas: 2.0
+  # ... must combine this many agreeing map frames, or that direction is left out of the update [frames] ([1.0, 50.0])
+  new_direction_min_frames: 2
   # scans in a row without an accepted match before the status is lost [scans] ([1.0, 1e+06])
   lost_after_scans: 25
   # position 1-sigma above this: lost [m] ([0.01, 1e+06])

@@ -179,6 +179,12 @@ void bind_fusion(ParamSet& p, const std::string& prefix, localization::Localizer
         "measurement noise of an untrusted match (section 2's tests failed): very large (above "
         "matching.unobserved_sigma_m, nothing of it is fused)");
   p.add(k + "untrusted_sigma_rad", &c.untrusted_sigma_rad, {1.0, 1e9}, "rad", "... and of its heading");
+  p.add(k + "new_direction_sigma_m", &c.new_direction_sigma_m, {0.0, 1e6}, "m",
+        "a match constraining a direction where the prediction's 1-sigma is above this ...");
+  p.add(k + "new_direction_max_sigmas", &c.new_direction_max_sigmas, {0.0, 1e6}, "",
+        "... and moving the estimate along it by more than this many of those sigmas ...");
+  p.add(k + "new_direction_min_frames", &c.new_direction_min_frames, {1, 50}, "frames",
+        "... must combine this many agreeing map frames, or that direction is left out of the update");
   p.add(k + "lost_after_scans", &c.lost_after_scans, {1, 1000000}, "scans",
         "scans in a row without an accepted match before the status is lost");
   p.add(k + "lost_sigma_m", &c.lost_sigma_m, {0.01, 1e6}, "m", "position 1-sigma above this: lost");

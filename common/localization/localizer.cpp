@@ -1,6 +1,7 @@
 // Yang et al. 2011, section 4: prediction, map matching, UKF fusion and status.
 #include "localization/localizer.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -104,6 +105,28 @@ Eigen::Matrix3d measurement_noise(const MapMatch& m, const LocalizerConfig& c) {
   return Eigen::Vector3d(t2, t2, c.untrusted_sigma_rad * c.untrusted_sigma_rad).asDiagonal();
 }
 
+Eigen::Matrix3d guard_new_directions(const MapMatch& m, const Eigen::Matrix3d& noise, const Pose2& prediction,
+                                     const Eigen::Matrix3d& predicted, const LocalizerConfig& c) {
+  if (!m.verified || m.frames_fused >= c.new_direction_min_frames) return noise;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(noise.topLeftCorner<2, 2>());
+  if (eig.info() != Eigen::Success) return noise;
+  const double unobserved2 = c.matcher.unobserved_sigma_m * c.matcher.unobserved_sigma_m;
+  Eigen::Matrix3d out = noise;
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector2d u = eig.eigenvectors().col(k);
+    const double variance = eig.eigenvalues()(k);
+    if (!(variance < unobserved2)) continue;  // already unconstrained
+    const double predicted_sigma = std::sqrt(std::max(0.0, u.dot(predicted.topLeftCorner<2, 2>() * u)));
+    if (!(predicted_sigma > c.new_direction_sigma_m)) continue;
+    const double moved = std::abs(u.dot(m.pose.translation() - prediction.translation()));
+    if (!(moved > c.new_direction_max_sigmas * predicted_sigma)) continue;  // where the prediction expects it
+    Eigen::Vector3d d = Eigen::Vector3d::Zero();
+    d.head<2>() = u;
+    out += (4.0 * unobserved2 - variance) * d * d.transpose();
+  }
+  return out;
+}
+
 void Localizer::fuse(const MapMatch& m, double max_sigma_m, ScanResult* r) {
   r->frame_id = m.frame_index >= 0 ? static_cast<int>(m.frame_id) : -1;
   r->frames_tried = m.frames_tried;
@@ -118,7 +141,8 @@ void Localizer::fuse(const MapMatch& m, double max_sigma_m, ScanResult* r) {
   if (m.verified) r->map_match_pose = m.pose, r->map_match_valid = true;
   // eq. (8) in the directions the match constrains; an untrusted match has a very large
   // noise (section 2) in every direction, so nothing of it is fused.
-  const filter::ObservedPose observed = ukf_.observe(m.pose, measurement_noise(m, config_));
+  const Eigen::Matrix3d noise = guard_new_directions(m, measurement_noise(m, config_), ukf_.pose(), ukf_.pose_covariance(), config_);
+  const filter::ObservedPose observed = ukf_.observe(m.pose, noise);
   if (!(filter::observed_position_sigma(ukf_.pose_covariance(), observed) <= max_sigma_m)) return;
   const filter::CalibratedUpdateResult u = ukf_.update(observed);
   if (u.numerical_failure) ++stats_.numerical_failures;

@@ -95,6 +95,18 @@ struct LocalizerConfig {
   /// Measurement noise of an untrusted match (section 2's tests failed): very large.
   double untrusted_sigma_m = 1000.0;
   double untrusted_sigma_rad = 1000.0;
+  /// A match constraining a position direction along which the prediction's 1-sigma is
+  /// above new_direction_sigma_m (a tunnel's axis after a long coast) and moving the
+  /// estimate along it by more than new_direction_max_sigmas of that sigma must have
+  /// been agreed by new_direction_min_frames frames, or that direction is left out (its
+  /// variance raised above the unobserved level): one frame's ICP minimum far out in a
+  /// wide prediction is likely one of several there, and its covariance (the curvature
+  /// at that minimum) says nothing of the others (a tunnel exit: 1.3 m wrong at 1.4 cm
+  /// sigma, 2.5 predicted sigmas out). Matches near the prediction (a lamp niche seen
+  /// where the filter expects it) are fused as always.
+  double new_direction_sigma_m = 0.25;
+  double new_direction_max_sigmas = 2.0;
+  int new_direction_min_frames = 2;
   int lost_after_scans = 25;       ///< scans without an accepted match before `lost`
   double lost_sigma_m = 1.0;       ///< position 1-sigma (major axis) above this: `lost`
   double max_invalid_beam_ratio = 0.0;  ///< a scan with more NaN / invalid beams is not matched
@@ -243,5 +255,15 @@ class Localizer {
 /// direction's variance is ever below the ICP's, so an unconstrained direction stays
 /// unconstrained.
 Eigen::Matrix3d measurement_noise(const MapMatch& match, const LocalizerConfig& config);
+
+/// `noise` (a verified match's measurement noise) with each position direction it
+/// constrains (eigen-directions of its position block, 1-sigma below
+/// matcher.unobserved_sigma_m) raised above the unobserved level where the prediction's
+/// 1-sigma along it (`predicted`, the covariance of `prediction`) is above
+/// new_direction_sigma_m, the match moves the estimate along it by more than
+/// new_direction_max_sigmas of that sigma, and it combined fewer than
+/// new_direction_min_frames frames. Other directions are unchanged.
+Eigen::Matrix3d guard_new_directions(const MapMatch& match, const Eigen::Matrix3d& noise, const Pose2& prediction,
+                                     const Eigen::Matrix3d& predicted, const LocalizerConfig& config);
 
 }  // namespace umbra::localization
