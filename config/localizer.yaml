@@ -242,6 +242,8 @@ recovery:
   grid_margin_m: 3.0
   # the map grid's memory is reserved at load time for search windows up to this (+-); wider ones allocate [m] ([0.0, 1000.0])
   grid_reserve_window_m: 4.0
+  # a kept map grid is searched while it holds the map this far about every pose of the window, else rebuilt [m] ([0.0, 1000.0])
+  grid_min_source_reach_m: 10.0
   # a new search first verifies the prediction itself (ICP with the re-acquisition tests, no grid) (true | false)
   probe_prediction: true
   # a search that computed at most this many candidate scores verifies its hit on the same scan (else the next) [scores] ([0.0, 1e+09])
@@ -270,6 +272,8 @@ heading_search:
   max_translation_m: 12.0
   # the map grid about the start position is built this much wider than a search needs and kept (one build, searches on the next scans) [m] ([0.0, 1000.0])
   grid_margin_m: 3.0
+  # one scan's search scores at most about this many top-level candidates; a part that needs more is searched in slices over scans [candidates] ([1.0, 1e+08])
+  max_candidates_per_scan: 12000
   # a heading hit must also meet recovery.max_sigma_translation_m / _rotation_rad (off: not degenerate is enough) (true | false)
   bounded_covariance: false
   # a fix farther than this many 1-sigmas from an unconfirmed heading hit undoes it ... ([0.1, 1000.0])

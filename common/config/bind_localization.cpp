@@ -91,6 +91,8 @@ void bind(ParamSet& p, const std::string& prefix, localization::RecoveryConfig& 
         "the map grid of a search is built this much wider than it needs and kept for the next searches");
   p.add(k + "grid_reserve_window_m", &c.grid_reserve_window_m, {0.0, 1000.0}, "m",
         "the map grid's memory is reserved at load time for search windows up to this (+-); wider ones allocate");
+  p.add(k + "grid_min_source_reach_m", &c.grid_min_source_reach_m, {0.0, 1000.0}, "m",
+        "a kept map grid is searched while it holds the map this far about every pose of the window, else rebuilt");
   p.add(k + "probe_prediction", &c.probe_prediction,
         "a new search first verifies the prediction itself (ICP with the re-acquisition tests, no grid)");
   p.add(k + "verify_at_once_max_evaluations", &c.verify_at_once_max_evaluations, {0, 1000000000}, "scores",
@@ -117,6 +119,8 @@ void bind(ParamSet& p, const std::string& prefix, localization::HeadingSearchCon
   p.add(k + "max_translation_m", &c.max_translation_m, {0.01, 1000.0}, "m", "... at most this, +-");
   p.add(k + "grid_margin_m", &c.grid_margin_m, {0.0, 1000.0}, "m",
         "the map grid about the start position is built this much wider than a search needs and kept (one build, searches on the next scans)");
+  p.add(k + "max_candidates_per_scan", &c.max_candidates_per_scan, {1, 100000000}, "candidates",
+        "one scan's search scores at most about this many top-level candidates; a part that needs more is searched in slices over scans");
   p.add(k + "bounded_covariance", &c.bounded_covariance,
         "a heading hit must also meet recovery.max_sigma_translation_m / _rotation_rad (off: not degenerate is enough)");
   p.add(k + "fix_gate_sigmas", &c.fix_gate_sigmas, {0.1, 1000.0}, "",

@@ -38,24 +38,29 @@ HeadingSearchStep HeadingSearch::step(const MapMatcher& matcher, const MapCloud&
     s.match = verify_hit(matcher, scan, guess, recovery_, &s.recovered, config_.bounded_covariance);
     return s;
   }
-  const double half = kPi / parts_;
-  // The robot at the anchor with the part's heading, moved by the odometry since.
+  // The next slice of the part (a part whose search would score more top-level
+  // candidates than max_candidates_per_scan is searched in slices on successive scans).
   const Pose2 since = odometry_.between(odometry);
-  const Pose2 centre = Pose2(position_.x(), position_.y(), part_heading(next_)).compose(since);
   const double lever = std::hypot(since.x, since.y);
-  s.window_m = std::clamp(config_.position_sigmas * sigma_m_ + lever * half, config_.min_translation_m,
-                          config_.max_translation_m);
+  if (slice_ == 0) part_slices_ = slices(lever);
+  const double part_half = kPi / parts_;
+  const double half = part_half / part_slices_;
+  const double heading = part_heading(next_) - part_half + (2.0 * slice_ + 1.0) * half;
+  // The robot at the anchor with the slice's heading, moved by the odometry since.
+  const Pose2 centre = Pose2(position_.x(), position_.y(), wrap_angle(heading)).compose(since);
+  s.window_m = window_m(lever, half);
   // The map the search needs: as far as the source reaches about the robot, plus the
   // window; its grid is this scan's work when the kept one does not cover it (near the
   // anchor one grid serves every part).
   const double reach = recovery_.correlative.max_source_range_m + s.window_m + 1.0;
-  const bool build = !grid->covers(centre.translation(), reach);
+  const double kept_reach = std::min(reach, recovery_.grid_min_source_reach_m + s.window_m + 1.0);
+  const bool build = !grid->covers(centre.translation(), kept_reach);
   if (build) grid->build(cloud, centre.translation(), reach, config_.grid_margin_m, recovery_.correlative);
   s.built_grid = build;
   const bool searchable = static_cast<int>(grid->points()) >= recovery_.min_reference_points;
   if (build && searchable) return s;  // searched on the next scan
   s.part = next_;
-  next_ = (next_ + 1) % parts_;
+  if (++slice_ >= part_slices_) slice_ = 0, next_ = (next_ + 1) % parts_;
   if (!searchable) return s;
   s.searched = true;
   s.search = registration::correlative_match(grid->grid(), scan, centre, {s.window_m, half}, recovery_.correlative);
@@ -71,10 +76,34 @@ HeadingSearchStep HeadingSearch::step(const MapMatcher& matcher, const MapCloud&
   return s;
 }
 
+double HeadingSearch::window_m(double lever_m, double half_rad) const {
+  return std::clamp(config_.position_sigmas * sigma_m_ + lever_m * half_rad, config_.min_translation_m,
+                    config_.max_translation_m);
+}
+
+int HeadingSearch::slices(double lever_m) const {
+  // The search's rotation step (registration/correlative_matcher.cpp) at the source's
+  // farthest reach, its top-level block of cells.
+  const registration::CorrelativeConfig& c = recovery_.correlative;
+  const double r = std::max(c.max_source_range_m, 2.0 * c.resolution_m);
+  const double step = std::acos(std::clamp(1.0 - 0.5 * c.resolution_m * c.resolution_m / (r * r), -1.0, 1.0));
+  const double block = static_cast<double>(1 << std::max(0, c.levels - 1));
+  const double part_half = kPi / parts_;
+  int n = 1;
+  for (; n < 64; ++n) {
+    const double half = part_half / n;
+    const double cells = std::ceil(window_m(lever_m, half) / c.resolution_m);
+    const double per_rotation = std::pow(std::floor(2.0 * cells / block) + 1.0, 2);
+    if ((2.0 * std::ceil(half / step) + 1.0) * per_rotation <= config_.max_candidates_per_scan) break;
+  }
+  return n;
+}
+
 void HeadingSearch::set_heading_guess(double offset_rad) {
   if (!has_guess_) {  // the part holding the guessed heading at the anchor goes first
     const double at_anchor = wrap_angle(odometry_.heading + offset_rad);
     next_ = std::clamp(static_cast<int>(std::floor((at_anchor + kPi) / (2.0 * kPi / parts_))), 0, parts_ - 1);
+    slice_ = 0;
   }
   has_guess_ = true;
   guess_offset_rad_ = offset_rad;

@@ -32,6 +32,11 @@ struct HeadingSearchConfig {
   /// The map's likelihood grid about the anchor is built this much wider than a search
   /// needs, and kept while the anchor (new fixes) and the window stay inside it.
   double grid_margin_m = 3.0;
+  /// One scan's search scores at most about this many top-level candidates (rotations
+  /// times translation blocks): a part that needs more (a wide window, the vehicle
+  /// having driven on from the anchor) is searched in slices of the part on successive
+  /// scans, each with its own, smaller, lever-arm window.
+  int max_candidates_per_scan = 12000;
   /// A hit must also have its ICP 1-sigmas within the recovery's max_sigma_*; off, it
   /// must only not be degenerate (open halls: one member's loose heading inflates the
   /// combination's covariance) and the probation and the fixes confirm it.
@@ -63,7 +68,7 @@ class HeadingSearch {
   /// odometry read `odometry`. Keeps the place in the heading sweep.
   void set_anchor(const Eigen::Vector2d& position, double sigma_m, const Pose2& odometry);
   /// Back to the first heading part, no guess, no hit pending.
-  void restart() { next_ = 0, has_guess_ = false, pending_ = false; }
+  void restart() { next_ = 0, slice_ = 0, has_guess_ = false, pending_ = false; }
   /// The heading part the next step searches.
   int next_part() const { return next_; }
   /// A guess of the odometry frame's heading in the map (map heading = odometry heading
@@ -87,10 +92,15 @@ class HeadingSearch {
   double part_heading(int k) const;
 
  private:
+  double window_m(double lever_m, double half_rad) const;  ///< translation half-width of a search
+  int slices(double lever_m) const;  ///< slices of a part at this lever arm (max_candidates_per_scan)
+
   HeadingSearchConfig config_;
   RecoveryConfig recovery_;
   int parts_ = 1;
   int next_ = 0;
+  int slice_ = 0;        ///< the next slice of part next_
+  int part_slices_ = 1;  ///< slices of the part being searched (fixed when it begins)
   Eigen::Vector2d position_ = Eigen::Vector2d::Zero();
   double sigma_m_ = 1.0;
   Pose2 odometry_;

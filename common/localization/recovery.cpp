@@ -98,7 +98,8 @@ RecoveryAttempt Recovery::step(const MapMatcher& matcher, const MapCloud& cloud,
   // grid is this scan's work when the kept one does not cover it.
   const double reach = config_.correlative.max_source_range_m + a.window.window.translation_m + 1.0;
   const Pose2 centre = search_centre(anchor_, predicted, a.window.heading_offset_rad);
-  const bool build = !grid->covers(centre.translation(), reach);
+  const double kept_reach = std::min(reach, config_.grid_min_source_reach_m + a.window.window.translation_m + 1.0);
+  const bool build = !grid->covers(centre.translation(), kept_reach);
   if (build) grid->build(cloud, centre.translation(), reach, config_.grid_margin_m, config_.correlative);
   a.built_grid = build;
   const bool searchable = static_cast<int>(grid->points()) >= config_.min_reference_points;

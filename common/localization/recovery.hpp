@@ -44,6 +44,12 @@ struct RecoveryConfig {
   /// The map grid's storage is reserved at load time for searches up to this window (+-,
   /// with the margin); no grid is built smaller, and a wider one takes new memory once.
   double grid_reserve_window_m = 4.0;
+  /// A kept grid is searched while it holds the map within this distance of every pose
+  /// of the window (a new one is built as far as the source reaches): farther source
+  /// points may then fall outside it and score nothing, which lowers a score and never
+  /// raises one, and a vehicle driving on while its heading is searched (the window
+  /// growing with the lever arm) does not rebuild the grid every scan.
+  double grid_min_source_reach_m = 10.0;
   /// The first step of a new search refines and verifies the prediction itself (a start
   /// from a good pose is matched on its first scan, before any grid is built).
   bool probe_prediction = true;
