@@ -65,15 +65,25 @@ HeadingSearchStep HeadingSearch::step(const MapMatcher& matcher, const MapCloud&
   s.searched = true;
   s.search = registration::correlative_match(grid->grid(), scan, centre, {s.window_m, half}, recovery_.correlative);
   if (!s.search.found) return s;
-  // The hit is refined and verified on the next scan (this one has done its search),
-  // always: over the whole circle a place that looks alike is likelier than about a
-  // prediction, and a second scan, moved by the odometry, rarely fits it as well.
-  s.found = pending_ = true;
+  s.found = true;
+  if (s.search.evaluated <= static_cast<long>(recovery_.verify_at_once_max_evaluations)) {  // a cheap search: verified at once
+    s.verified_hit = true;
+    s.match = verify_hit(matcher, scan, s.search.pose, recovery_, &s.recovered, config_.bounded_covariance);
+    return s;
+  }
+  // The hit is refined and verified on the next scan (this one has done its search).
+  pending_ = true;
   pending_search_ = s.search;
   pending_odometry_ = odometry;
   pending_part_ = s.part;
   pending_window_m_ = s.window_m;
   return s;
+}
+
+void HeadingSearch::prepare(const MapCloud& cloud, SearchGrid* grid) const {
+  const double reach = recovery_.correlative.max_source_range_m + window_m(0.0, kPi / parts_) + 1.0;
+  if (!grid->covers(position_, reach))
+    grid->build(cloud, position_, reach, config_.grid_margin_m, recovery_.correlative);
 }
 
 double HeadingSearch::window_m(double lever_m, double half_rad) const {

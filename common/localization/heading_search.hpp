@@ -8,9 +8,11 @@
 // turns the odometry path travelled since the anchor about it (recovery.hpp's
 // search_centre), and the translation window grows with that path's lever arm times
 // the part's half-width. The likelihood grid of the map about the anchor is built on
-// one scan and kept (search_grid.hpp); a scan builds it, or searches one part in it, or
-// refines and verifies the last scan's hit (moved by the odometry since), never two of
-// these, so no scan pays for more than one piece of the search (a new anchor beyond the
+// one scan (or at the start, prepare()) and kept (search_grid.hpp); a scan builds it, or
+// searches one part (or slice of a part) in it, or refines and verifies the last scan's
+// hit (moved by the odometry since), never two of these but a cheap search verifying its
+// hit at once (recovery.hpp's verify_at_once_max_evaluations), so no scan pays for more
+// than one costly piece of the search (a new anchor beyond the
 // grid's margin builds a new grid). A hit is refined and verified by ICP against the nearest map
 // frames with the recovery's tests (verify_hit); the localizer then confirms it on the
 // next scans before it reports `matched`.
@@ -67,6 +69,9 @@ class HeadingSearch {
   /// A new position: the robot at `position` (map frame) with 1-sigma `sigma_m` when the
   /// odometry read `odometry`. Keeps the place in the heading sweep.
   void set_anchor(const Eigen::Vector2d& position, double sigma_m, const Pose2& odometry);
+  /// Builds the map grid about the anchor when `grid` does not cover a first search there
+  /// (the start's work, before its first scan, so that scan searches).
+  void prepare(const MapCloud& cloud, SearchGrid* grid) const;
   /// Back to the first heading part, no guess, no hit pending.
   void restart() { next_ = 0, slice_ = 0, has_guess_ = false, pending_ = false; }
   /// The heading part the next step searches.

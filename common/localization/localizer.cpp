@@ -48,6 +48,7 @@ void Localizer::initialize(const Pose2& pose, const Eigen::Matrix3d& covariance,
 void Localizer::initialize_position(const Eigen::Vector2d& position, double sigma_m, const Pose2& odometry) {
   heading_search_.set_anchor(position, sigma_m, odometry);
   heading_search_.restart();
+  heading_search_.prepare(cloud_, &grid_);  // the map grid there: the first scan searches
   initialize(heading_search_.estimate(odometry), heading_search_.covariance(odometry), odometry);
   heading_unknown_ = true;
 }

@@ -184,7 +184,8 @@ class Localizer {
   bool initialized() const { return initialized_; }
   /// Starts at `position` (map frame, 1-sigma `sigma_m`) with the heading unknown, the
   /// robot's position when the odometry read `odometry`: status `initializing` until a
-  /// heading search hit is confirmed.
+  /// heading search hit is confirmed. Builds the map grid about the position (a few ms,
+  /// once), so the first scan already searches.
   void initialize_position(const Eigen::Vector2d& position, double sigma_m, const Pose2& odometry);
   /// A newer position (a GPS fix) while initializing: the heading search's anchor, or,
   /// on probation, a check of the hit (a fix beyond heading_search.fix_gate_sigmas fails it).

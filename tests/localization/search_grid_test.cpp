@@ -111,7 +111,7 @@ testing::World* SpreadSearch::world_ = nullptr;
 Map* SpreadSearch::map_ = nullptr;
 loctest::SimDrive* SpreadSearch::drive_ = nullptr;
 
-TEST_F(SpreadSearch, HeadingSearchDoesOnePieceAScanAndVerifiesOnTheNext) {
+TEST_F(SpreadSearch, HeadingSearchDoesOnePieceAScan) {
   const LocalizerConfig lc;
   const MapMatcher matcher(*map_, lc.matcher);
   const MapCloud cloud(*map_, lc.recovery.cloud_cell_m);
@@ -122,13 +122,18 @@ TEST_F(SpreadSearch, HeadingSearchDoesOnePieceAScanAndVerifiesOnTheNext) {
   int builds = 0;
   for (std::size_t k = 0; k < 12 && !recovered; ++k) {
     const HeadingSearchStep s = hs.step(matcher, cloud, &grid, points(k), drive_->odometry[k]);
-    EXPECT_LE(int(s.built_grid) + int(s.searched) + int(s.verified_hit), 1) << k;
+    // One piece a scan; a cheap search verifies its hit at once, a costly one on the next scan.
+    const bool at_once = s.searched && s.verified_hit;
+    EXPECT_LE(int(s.built_grid) + int(s.searched) + int(s.verified_hit && !at_once), 1) << k;
+    if (at_once) {
+      EXPECT_LE(s.search.evaluated, static_cast<long>(lc.recovery.verify_at_once_max_evaluations)) << k;
+    }
     if (k == 0) {
       EXPECT_TRUE(s.built_grid);
     }
     builds += s.built_grid;
-    EXPECT_EQ(s.verified_hit, pending) << k;  // a hit found on one scan is verified on the next
-    pending = s.searched && s.found;
+    EXPECT_EQ(s.verified_hit && !s.searched, pending) << k;
+    pending = s.searched && s.found && !s.verified_hit;
     if (s.verified_hit && s.recovered) {
       recovered = true;
       EXPECT_LT(translation_distance(s.match.pose, drive_->truth[k]), 0.3) << k;
