@@ -87,6 +87,16 @@ void bind(ParamSet& p, const std::string& prefix, localization::RecoveryConfig& 
         "cap of the translation window once grown by the lever arm of the heading hypotheses");
   p.add(k + "reanchor_distance_m", &c.reanchor_distance_m, {0.0, 1e6}, "m",
         "a search that went this far from where it began takes a new anchor");
+  p.add(k + "grid_margin_m", &c.grid_margin_m, {0.0, 1000.0}, "m",
+        "the map grid of a search is built this much wider than it needs and kept for the next searches");
+  p.add(k + "grid_reserve_window_m", &c.grid_reserve_window_m, {0.0, 1000.0}, "m",
+        "the map grid's memory is reserved at load time for search windows up to this (+-); wider ones allocate");
+  p.add(k + "grid_min_source_reach_m", &c.grid_min_source_reach_m, {0.0, 1000.0}, "m",
+        "a kept map grid is searched while it holds the map this far about every pose of the window, else rebuilt");
+  p.add(k + "probe_prediction", &c.probe_prediction,
+        "a new search first verifies the prediction itself (ICP with the re-acquisition tests, no grid)");
+  p.add(k + "verify_at_once_max_evaluations", &c.verify_at_once_max_evaluations, {0, 1000000000}, "scores",
+        "a search that computed at most this many candidate scores verifies its hit on the same scan (else the next)");
   p.add(k + "refine_sigma_translation_m", &c.refine_sigma_translation_m, {0.001, 100.0}, "m",
         "ICP prior sigma about a correlative hit");
   p.add(k + "refine_sigma_rotation_rad", &c.refine_sigma_rotation_rad, {0.0001, 3.2}, "rad", "... and its rotation");
@@ -107,6 +117,10 @@ void bind(ParamSet& p, const std::string& prefix, localization::HeadingSearchCon
         "translation window: this many 1-sigmas of the start position (plus the path since times the half-width)");
   p.add(k + "min_translation_m", &c.min_translation_m, {0.01, 1000.0}, "m", "... at least this, +-");
   p.add(k + "max_translation_m", &c.max_translation_m, {0.01, 1000.0}, "m", "... at most this, +-");
+  p.add(k + "grid_margin_m", &c.grid_margin_m, {0.0, 1000.0}, "m",
+        "the map grid about the start position is built this much wider than a search needs and kept (one build, searches on the next scans)");
+  p.add(k + "max_candidates_per_scan", &c.max_candidates_per_scan, {1, 100000000}, "candidates",
+        "one scan's search scores at most about this many top-level candidates; a part that needs more is searched in slices over scans");
   p.add(k + "bounded_covariance", &c.bounded_covariance,
         "a heading hit must also meet recovery.max_sigma_translation_m / _rotation_rad (off: not degenerate is enough)");
   p.add(k + "fix_gate_sigmas", &c.fix_gate_sigmas, {0.1, 1000.0}, "",
@@ -169,6 +183,12 @@ void bind_fusion(ParamSet& p, const std::string& prefix, localization::Localizer
         "measurement noise of an untrusted match (section 2's tests failed): very large (above "
         "matching.unobserved_sigma_m, nothing of it is fused)");
   p.add(k + "untrusted_sigma_rad", &c.untrusted_sigma_rad, {1.0, 1e9}, "rad", "... and of its heading");
+  p.add(k + "new_direction_sigma_m", &c.new_direction_sigma_m, {0.0, 1e6}, "m",
+        "a match constraining a direction where the prediction's 1-sigma is above this ...");
+  p.add(k + "new_direction_max_sigmas", &c.new_direction_max_sigmas, {0.0, 1e6}, "",
+        "... and moving the estimate along it by more than this many of those sigmas ...");
+  p.add(k + "new_direction_min_frames", &c.new_direction_min_frames, {1, 50}, "frames",
+        "... must combine this many agreeing map frames, or that direction is left out of the update");
   p.add(k + "lost_after_scans", &c.lost_after_scans, {1, 1000000}, "scans",
         "scans in a row without an accepted match before the status is lost");
   p.add(k + "lost_sigma_m", &c.lost_sigma_m, {0.01, 1e6}, "m", "position 1-sigma above this: lost");

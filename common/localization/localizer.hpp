@@ -32,6 +32,10 @@
 // estimate it had before the jump (propagated meanwhile) and the search goes on. Places that look
 // alike (a building's repeated rooms, corridors crossing at right angles) can give a
 // verified single-scan hit; they rarely survive several scans of motion.
+// Both searches are spread over scans: a scan builds the map's likelihood grid about the
+// search (kept while it covers the next ones, search_grid.hpp), or searches one window
+// or heading part, or verifies the last scan's hit, never more than one of these, so
+// the latency of a searching scan stays that of one piece.
 // Scans that cannot be matched (NaN ranges, no returns, too few points) only predict; a
 // scan whose time does not advance is dropped and changes nothing.
 // A start that knows the position but not the heading (initialize_position: GPS fixes
@@ -91,6 +95,18 @@ struct LocalizerConfig {
   /// Measurement noise of an untrusted match (section 2's tests failed): very large.
   double untrusted_sigma_m = 1000.0;
   double untrusted_sigma_rad = 1000.0;
+  /// A match constraining a position direction along which the prediction's 1-sigma is
+  /// above new_direction_sigma_m (a tunnel's axis after a long coast) and moving the
+  /// estimate along it by more than new_direction_max_sigmas of that sigma must have
+  /// been agreed by new_direction_min_frames frames, or that direction is left out (its
+  /// variance raised above the unobserved level): one frame's ICP minimum far out in a
+  /// wide prediction is likely one of several there, and its covariance (the curvature
+  /// at that minimum) says nothing of the others (a tunnel exit: 1.3 m wrong at 1.4 cm
+  /// sigma, 2.5 predicted sigmas out). Matches near the prediction (a lamp niche seen
+  /// where the filter expects it) are fused as always.
+  double new_direction_sigma_m = 0.25;
+  double new_direction_max_sigmas = 2.0;
+  int new_direction_min_frames = 2;
   int lost_after_scans = 25;       ///< scans without an accepted match before `lost`
   double lost_sigma_m = 1.0;       ///< position 1-sigma (major axis) above this: `lost`
   double max_invalid_beam_ratio = 0.0;  ///< a scan with more NaN / invalid beams is not matched
@@ -168,7 +184,8 @@ class Localizer {
   bool initialized() const { return initialized_; }
   /// Starts at `position` (map frame, 1-sigma `sigma_m`) with the heading unknown, the
   /// robot's position when the odometry read `odometry`: status `initializing` until a
-  /// heading search hit is confirmed.
+  /// heading search hit is confirmed. Builds the map grid about the position (a few ms,
+  /// once), so the first scan already searches.
   void initialize_position(const Eigen::Vector2d& position, double sigma_m, const Pose2& odometry);
   /// A newer position (a GPS fix) while initializing: the heading search's anchor, or,
   /// on probation, a check of the hit (a fix beyond heading_search.fix_gate_sigmas fails it).
@@ -207,6 +224,7 @@ class Localizer {
   LocalizerConfig config_;
   std::unique_ptr<MapMatcher> matcher_;
   MapCloud cloud_;
+  SearchGrid grid_;  ///< the map grid the recovery and the heading search share (one runs per scan)
   Recovery recovery_;
   HeadingSearch heading_search_;
   bool heading_unknown_ = false;    ///< started by position alone, no hit yet
@@ -238,5 +256,15 @@ class Localizer {
 /// direction's variance is ever below the ICP's, so an unconstrained direction stays
 /// unconstrained.
 Eigen::Matrix3d measurement_noise(const MapMatch& match, const LocalizerConfig& config);
+
+/// `noise` (a verified match's measurement noise) with each position direction it
+/// constrains (eigen-directions of its position block, 1-sigma below
+/// matcher.unobserved_sigma_m) raised above the unobserved level where the prediction's
+/// 1-sigma along it (`predicted`, the covariance of `prediction`) is above
+/// new_direction_sigma_m, the match moves the estimate along it by more than
+/// new_direction_max_sigmas of that sigma, and it combined fewer than
+/// new_direction_min_frames frames. Other directions are unchanged.
+Eigen::Matrix3d guard_new_directions(const MapMatch& match, const Eigen::Matrix3d& noise, const Pose2& prediction,
+                                     const Eigen::Matrix3d& predicted, const LocalizerConfig& config);
 
 }  // namespace umbra::localization
