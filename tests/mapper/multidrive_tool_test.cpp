@@ -123,8 +123,10 @@ class MultiDrive : public ::testing::Test {
 fs::path MultiDrive::dir_;
 
 TEST_F(MultiDrive, TwoLogsMakeOneMapThatKnowsItsDrives) {
+  // Every frame a map frame: with the frame budget the second drive over the same place
+  // only revisits it (its frames refine the first drive's and are no map frames).
   const Exit e = run("mapper", mapper("--log " + p("a.log") + " --log " + p("b.log") + " --out " + p("ab.map") +
-                                      " --poses " + p("ab.csv")));
+                                      " --poses " + p("ab.csv") + " --set network.budget.enabled=false"));
   ASSERT_EQ(e.code, 0) << e.err;
   EXPECT_NE(e.err.find("links between drives"), std::string::npos) << e.err;
   io::MapInfo info;
@@ -164,11 +166,12 @@ TEST_F(MultiDrive, ADriveThatSharesNoPlaceIsAnErrorNamingItsLog) {
 }
 
 TEST_F(MultiDrive, UpdateAddsADriveToAnExistingMap) {
-  ASSERT_EQ(run("mapper", mapper("--log " + p("a.log") + " --keep-fixes --out " + p("old.map"))).code, 0);
+  const std::string every_frame = " --set network.budget.enabled=false";  // as above
+  ASSERT_EQ(run("mapper", mapper("--log " + p("a.log") + " --keep-fixes --out " + p("old.map") + every_frame)).code, 0);
   const Map old = io::read_map(p("old.map"));
   EXPECT_EQ(old.fixes.size(), 24u);  // kept: the update anchors the old frames by them again
   const Exit e = run("mapper", mapper("--update " + p("old.map") + " --log " + p("b.log") + " --out " + p("new.map") +
-                                      " --poses " + p("new.csv")));
+                                      " --poses " + p("new.csv") + every_frame));
   ASSERT_EQ(e.code, 0) << e.err;
   EXPECT_NE(e.err.find("drive 0  " + std::to_string(old.frames.size()) + " frames, 24 GPS fixes"), std::string::npos)
       << e.err;

@@ -102,6 +102,14 @@ DriveSpec second_drive() {
   return b;  // and the same clock: both start at 100 s
 }
 
+// Every frame a map frame: these tests compare the drives frame by frame (the frame
+// budget's revisits of the second drive are tested in map_builder_test.cpp).
+MappingConfig every_frame() {
+  MappingConfig c;
+  c.budget.enabled = false;
+  return c;
+}
+
 TEST(Drives, LayoutNeedsDrivesInOrderAndTimeWithinEach) {
   std::vector<KeyFrame> f = {{1.0, {}, {}, 0}, {2.0, {}, {}, 0}, {1.0, {}, {}, 1}, {1.5, {}, {}, 1}};
   DriveLayout l = drive_layout(f);
@@ -132,7 +140,7 @@ TEST(Drives, TimelineSeparatesDrivesThatRanAtTheSameTime) {
 TEST(Drives, TwoDrivesOfOnePlaceMakeOneMapOnTheTruth) {
   const Drive a = make_drive({}), b = make_drive(second_drive());
   const Drive all = join({a, b});
-  const MappingResult r = build_map(all.frames, all.gps, {}, MappingConfig{});
+  const MappingResult r = build_map(all.frames, all.gps, {}, every_frame());
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.poses.size(), all.frames.size());
   const std::size_t na = a.frames.size();
@@ -181,7 +189,7 @@ TEST(Drives, WithGpsOnBothAPlaceApartIsAMapInTwoParts) {
   far.world_shift = Eigen::Vector2d(600.0, 0.0);  // the same kind of block, 600 m east
   const Drive b = make_drive(far);
   const Drive all = join({make_drive({}), b});
-  const MappingResult r = build_map(all.frames, all.gps, {}, MappingConfig{});
+  const MappingResult r = build_map(all.frames, all.gps, {}, every_frame());
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_EQ(r.drive_parts.parts.size(), 2u);
   EXPECT_TRUE(r.drive_parts.all_anchored());
@@ -192,8 +200,8 @@ TEST(Drives, WithGpsOnBothAPlaceApartIsAMapInTwoParts) {
 TEST(Drives, AnUpdatedMapMatchesMappingBothDrivesTogether) {
   const Drive a = make_drive({}), b = make_drive(second_drive());
   const Drive all = join({a, b});
-  const MappingResult joint = build_map(all.frames, all.gps, {}, MappingConfig{});
-  const MappingResult first = build_map(a.frames, a.gps, MappingConfig{});
+  const MappingResult joint = build_map(all.frames, all.gps, {}, every_frame());
+  const MappingResult first = build_map(a.frames, a.gps, every_frame());
   ASSERT_TRUE(joint.ok && first.ok);
   // The first map as an update would load it: its poses as the frames' odometry, held by priors.
   std::vector<KeyFrame> frames;
@@ -205,7 +213,7 @@ TEST(Drives, AnUpdatedMapMatchesMappingBothDrivesTogether) {
     priors.push_back({static_cast<int>(k), first.poses[k], prior_covariance(n * first.covariances[k], 0.005, 1e-3)});
   }
   frames.insert(frames.end(), b.frames.begin(), b.frames.end());
-  const MappingResult updated = build_map(frames, b.gps, priors, MappingConfig{});
+  const MappingResult updated = build_map(frames, b.gps, priors, every_frame());
   ASSERT_TRUE(updated.ok) << updated.message;
   ASSERT_EQ(updated.poses.size(), joint.poses.size());
   std::size_t within = 0;
