@@ -70,7 +70,7 @@ std::string format_summary(const CollectedDrive& d, const mapping::MappingResult
   if (!r) return s + format_self_check(check, check_config);
   s += format("  budget     %zu of %zu frames kept as map frames; %zu only revisited a map frame's place (%zu of them "
               "left no link: their places had their share of visits)\n",
-              r->map_frames.size(), d.frames.size(), r->revisits, r->ghosts);
+              r->map_frames.size(), r->map_frames.size() + r->revisits, r->revisits, r->ghosts);
   s += format("  network    sequential %zu/%zu, loops %zu/%zu, dense %zu/%zu (kept/tried); %zu registration constraints "
            "dropped as outliers after the solve\n",
            r->sequential.kept, r->sequential.tried, r->loops.kept, r->loops.tried, r->dense.kept, r->dense.tried,
