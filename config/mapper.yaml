@@ -348,8 +348,10 @@ self_check:
   degeneracy_ratio: 0.002
   # fewer revisits: consistency not tested [pairs] ([0.0, 1e+06])
   min_revisit_pairs: 10
-  # suspect when the revisit residual median exceeds this times the neighbour median ([1.0, 1000.0])
+  # suspect when the revisit residual median exceeds this times the neighbour median ... ([1.0, 1000.0])
   max_revisit_ratio: 2.0
+  # ... and the neighbour median plus this [m] ([0.0, 10.0])
+  min_revisit_excess_m: 0.03
   # a revisit pair above this times the neighbour median counts as inconsistent (a figure only) ([1.0, 1000.0])
   inconsistent_pair_ratio: 4.0
   # suspect when the GPS residuals' RMS Mahalanobis distance exceeds this [sigma] ([0.1, 1e+06])

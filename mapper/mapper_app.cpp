@@ -25,6 +25,15 @@
 namespace umbra::mapper {
 namespace {
 
+// The frames that only revisited a map frame's place, at their final poses, for the self-check.
+std::vector<MapFrame> revisit_frames(const DriveSet& drive, const mapping::MappingResult& result) {
+  std::vector<mapping::KeyFrame> frames;
+  for (std::size_t k : result.revisit_frames)
+    if (k < drive.frames.size()) frames.push_back(drive.frames[k]);
+  if (frames.size() != result.revisit_poses.size()) return {};
+  return assemble_map(frames, {result.revisit_poses, {}}, drive.has_origin, drive.origin, drive.mounting, {}).frames;
+}
+
 struct Args {
   std::vector<std::string> logs;
   std::string log;  ///< the logs, ", " between them (one log: its path)
@@ -255,8 +264,8 @@ int run(int argc, char** argv) {
     dead_reckoning = result->initial_poses;
     if (drive.drives() > 1) map.drives = drive.labels;
     if (drive.drives() > 1 || a.keep_fixes) map.fixes = map_fixes(kept);
-    map.self_check =
-        mapping::self_check(map, drive_gps_residuals(kept, result->poses, config.mapping.gps), config.self_check);
+    map.self_check = mapping::self_check(map, drive_gps_residuals(kept, result->poses, config.mapping.gps),
+                                         config.self_check, revisit_frames(drive, *result));
   }
 
   io::write_map(a.out, map);

@@ -23,7 +23,8 @@ void bind_self_check(config::ParamSet& p, mapping::SelfCheckConfig& c) {
         "a pair whose weakest information is below this share of the strongest is degenerate");
   p.add(k + "min_revisit_pairs", &c.min_revisit_pairs, {0, 1000000}, "pairs", "fewer revisits: consistency not tested");
   p.add(k + "max_revisit_ratio", &c.max_revisit_ratio, {1.0, 1000.0}, "",
-        "suspect when the revisit residual median exceeds this times the neighbour median");
+        "suspect when the revisit residual median exceeds this times the neighbour median ...");
+  p.add(k + "min_revisit_excess_m", &c.min_revisit_excess_m, {0.0, 10.0}, "m", "... and the neighbour median plus this");
   p.add(k + "inconsistent_pair_ratio", &c.inconsistent_pair_ratio, {1.0, 1000.0}, "",
         "a revisit pair above this times the neighbour median counts as inconsistent (a figure only)");
   p.add(k + "max_gps_normalised_rms", &c.max_gps_normalised_rms, {0.1, 1e6}, "sigma",

@@ -16,6 +16,13 @@ Eigen::Matrix3d covariance_in_parent(const Pose2& frame, const Eigen::Matrix3d& 
   return 0.5 * (c + c.transpose());
 }
 
+registration::IcpConfig per_scan_icp_config() {
+  registration::IcpConfig c;
+  c.convergence_translation_m = 5e-4;
+  c.convergence_rotation_rad = 5e-5;
+  return c;
+}
+
 MapMatcher::MapMatcher(const Map& map, const MapMatcherConfig& config) : config_(config), index_(map.frames) {
   references_.reserve(map.frames.size());
   poses_.reserve(map.frames.size());

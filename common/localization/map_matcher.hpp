@@ -28,8 +28,13 @@
 
 namespace umbra::localization {
 
+/// The mapper's robust ICP, stopping once a step is below 1 mm and 0.1 mrad: far below
+/// its sigma floors (5 mm, 0.5 mrad), and 26 % fewer iterations per scan than the
+/// mapper's 0.1 mm / 0.01 mrad (belgioioso: 8.4 -> 6.2 per match, same poses to 1 mm).
+registration::IcpConfig per_scan_icp_config();
+
 struct MapMatcherConfig {
-  registration::IcpConfig icp;     ///< the mapper's robust ICP, same defaults
+  registration::IcpConfig icp = per_scan_icp_config();
   int candidate_frames = 5;        ///< frames tried at most per scan, nearest first
   int fuse_frames = 3;             ///< verified matches combined per scan at most
   /// Verified matches of one scan agree when their poses differ by less than this.

@@ -404,6 +404,11 @@ void Builder::select_map_frames() {
     if (k < initial.size()) result_.initial_poses.push_back(initial[k]);
     if (k < covariances.size()) result_.covariances.push_back(covariances[k]);
   }
+  for (int k = 0; k < network_.size(); ++k) {
+    if (role(k) == Role::kMapFrame) continue;
+    result_.revisit_frames.push_back(static_cast<std::size_t>(k));
+    result_.revisit_poses.push_back(network_.pose(k));
+  }
   for (const auto& l : network_.links()) {
     const int a = slot[static_cast<std::size_t>(l.from)], b = slot[static_cast<std::size_t>(l.to)];
     if (a >= 0 && b >= 0) result_.edges.push_back({a, b, l.kind});

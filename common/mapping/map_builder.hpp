@@ -99,6 +99,10 @@ struct MappingResult {
   std::vector<StageTime> times;
   std::vector<GpsAlignment> drive_alignments;  ///< per drive, of its first GPS window
   DriveParts drive_parts;  ///< several drives: which the registration links join
+  /// The input frames that only revisited (ascending) and their final poses: the self-check
+  /// compares them with the map frames of their place (mapping/self_check.hpp).
+  std::vector<std::size_t> revisit_frames;
+  std::vector<Pose2> revisit_poses;
 };
 
 /// The map frames among `frames` (MappingResult::map_frames).

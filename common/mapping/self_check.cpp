@@ -21,13 +21,27 @@ struct Placed {
   std::vector<Eigen::Vector2d> points, normals;
   registration::KdTree2D tree;
   double path_m = 0.0;  ///< along the map poses from the first frame
+  std::uint32_t drive = 0;
 };
 
-std::vector<Placed> place(const Map& map) {
-  std::vector<Placed> out(map.frames.size());
-  for (std::size_t k = 0; k < map.frames.size(); ++k) {
-    const MapFrame& f = map.frames[k];
+// The frames of the map and the revisits, in the order they were driven.
+std::vector<const MapFrame*> in_drive_order(const Map& map, const std::vector<MapFrame>& revisits) {
+  std::vector<const MapFrame*> all;
+  all.reserve(map.frames.size() + revisits.size());
+  for (const MapFrame& f : map.frames) all.push_back(&f);
+  for (const MapFrame& f : revisits) all.push_back(&f);
+  std::stable_sort(all.begin(), all.end(), [](const MapFrame* a, const MapFrame* b) {
+    return a->drive != b->drive ? a->drive < b->drive : a->timestamp_s < b->timestamp_s;
+  });
+  return all;
+}
+
+std::vector<Placed> place(const std::vector<const MapFrame*>& frames) {
+  std::vector<Placed> out(frames.size());
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const MapFrame& f = *frames[k];
     Placed& p = out[k];
+    p.drive = f.drive;
     p.position = f.pose.translation();
     p.points.reserve(f.scan.size());
     p.normals.reserve(f.scan.size());
@@ -36,7 +50,8 @@ std::vector<Placed> place(const Map& map) {
       p.normals.push_back(f.pose.rotate(f.scan.normals[i]));
     }
     p.tree.build(p.points);
-    if (k > 0) p.path_m = out[k - 1].path_m + (p.position - out[k - 1].position).norm();
+    if (k > 0 && out[k - 1].drive == p.drive) p.path_m = out[k - 1].path_m + (p.position - out[k - 1].position).norm();
+    else if (k > 0) p.path_m = out[k - 1].path_m + 1e6;  // another drive: far along any path
   }
   return out;
 }
@@ -153,11 +168,12 @@ void sigma_figures(const Map& map, MapSelfCheck* out) {
 void verdict(const SelfCheckConfig& c, MapSelfCheck* out) {
   const double level = out->neighbour_residual_median_m;
   if (out->revisit_pairs >= c.min_revisit_pairs && std::isfinite(level)) {
-    if (out->revisit_ratio > c.max_revisit_ratio)
+    const double allowed_m = std::max(c.max_revisit_ratio * level, level + c.min_revisit_excess_m);
+    if (out->revisit_residual_median_m > allowed_m)
       out->reasons.push_back("places seen on different passes disagree: revisit residual " +
                              cm(out->revisit_residual_median_m) + " (median), " + number(out->revisit_ratio, 1) +
                              "x the " + cm(level) + " between neighbouring frames (allowed " +
-                             number(c.max_revisit_ratio, 1) + "x)");
+                             number(c.max_revisit_ratio, 1) + "x or " + cm(level + c.min_revisit_excess_m) + ")");
   }
   if (out->gps_normalised_rms > c.max_gps_normalised_rms)
     out->reasons.push_back("the map misses its GPS fixes by " + number(out->gps_residual_rms_m, 2) + " m RMS (" +
@@ -176,14 +192,17 @@ void verdict(const SelfCheckConfig& c, MapSelfCheck* out) {
 
 }  // namespace
 
-MapSelfCheck self_check(const Map& map, const std::vector<GpsResidual>& gps, const SelfCheckConfig& config) {
+MapSelfCheck self_check(const Map& map, const std::vector<GpsResidual>& gps, const SelfCheckConfig& config,
+                        const std::vector<MapFrame>& revisits) {
   MapSelfCheck out;
-  const std::vector<Placed> frames = place(map);
+  const std::vector<Placed> frames = place(in_drive_order(map, revisits));
   std::vector<double> neighbour, revisit;
   std::size_t degenerate_pairs = 0;
   for (std::size_t k = 0; k < frames.size(); ++k) {
     for (int s = 1; s <= config.neighbour_span && static_cast<std::size_t>(s) <= k; ++s) {
-      const PairResidual r = residuals(frames[k - static_cast<std::size_t>(s)], frames[k], config);
+      const Placed& earlier = frames[k - static_cast<std::size_t>(s)];
+      if (earlier.drive != frames[k].drive) break;
+      const PairResidual r = residuals(earlier, frames[k], config);
       if (!r.overlaps) continue;
       neighbour.push_back(r.median_m);
       degenerate_pairs += r.degenerate ? 1 : 0;

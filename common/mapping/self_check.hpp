@@ -41,7 +41,12 @@ struct SelfCheckConfig {
   double degeneracy_ratio = 2e-3;       ///< as registration::IcpConfig: weakest / strongest information
   // Verdict.
   int min_revisit_pairs = 10;           ///< fewer revisits: consistency not tested (noted)
-  double max_revisit_ratio = 2.0;       ///< revisit median above this times the neighbour median: suspect
+  double max_revisit_ratio = 2.0;       ///< revisit median above this times the neighbour median ...
+  /// ... and above the neighbour median plus this: suspect. Neighbouring frames registered to
+  /// each other agree to the ICP optimum (intel: 1.4 cm, its ground truth's 2.7 cm), so a
+  /// ratio alone calls a map whose revisits agree to 3 cm suspect; the ground truth's own
+  /// revisits are 3.2-3.8 cm, a map bent by 2 deg of heading drift shows 10-22 cm.
+  double min_revisit_excess_m = 0.03;
   /// A revisit pair above this times the neighbour median counts as inconsistent (a
   /// figure only: single pairs of a good map reach it where the passes saw different things).
   double inconsistent_pair_ratio = 4.0;
@@ -60,7 +65,13 @@ struct GpsResidual {
 };
 
 /// The self-check of the frames of `map` (poses and scans; nothing else is used).
-MapSelfCheck self_check(const Map& map, const std::vector<GpsResidual>& gps, const SelfCheckConfig& config = {});
+/// `revisits`: frames of later passes that the mapper's frame budget kept out of the map
+/// (mapping/frame_budget.hpp), at their final poses. They take part in the neighbour and
+/// revisit residuals, in time order with the map frames, as they would had every frame been
+/// kept: a map of one frame per place would otherwise show only the pairs the budget did
+/// not take (passes in other directions, farther apart), whose residuals are higher.
+MapSelfCheck self_check(const Map& map, const std::vector<GpsResidual>& gps, const SelfCheckConfig& config = {},
+                        const std::vector<MapFrame>& revisits = {});
 
 /// The residuals of the fixes the mapper uses (those reject_gps_outliers keeps, each on
 /// the frame nearest in time within config.max_time_to_frame_s, moved to the fix's time

@@ -110,7 +110,7 @@ IcpResult align(const ReferenceScan& reference, const ScanPoints& source, const 
   if (info.weight_sum > 0.0) {
     result.rms_residual_m = std::sqrt(info.weighted_sq_sum / (info.weight_sum * info.residual_dims));
     const DirectionProbe probe =
-        probe_directions(reference, source, pose, prior, info, lever, result.rms_residual_m, config);
+        probe_directions(reference, source, pose, prior, pairs, info, lever, result.rms_residual_m, config);
     result.probe_ratio = probe.ratio;
     const double cap = !probe.probed ? std::numeric_limits<double>::infinity()
                        : probe.off_minimum || probe.ratio < config.unconstrained_probe_ratio

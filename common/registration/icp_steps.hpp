@@ -71,8 +71,10 @@ struct DirectionProbe {
   bool off_minimum = false;
   double strongest_eigenvalue = 0.0;
 };
+/// `pairs`: the correspondences at `pose` (find_correspondences), the cost's centre.
 DirectionProbe probe_directions(const ReferenceScan& reference, const ScanPoints& source, const Pose2& pose,
-                                const IcpPrior& prior, const Information& info, double lever_m,
+                                const IcpPrior& prior, const std::vector<Correspondence>& pairs,
+                                const Information& info, double lever_m,
                                 double rms_residual_m, const IcpConfig& config);
 
 }  // namespace umbra::registration

@@ -5,7 +5,8 @@
 
 namespace umbra::registration {
 namespace {
-constexpr std::uint32_t kLeafSize = 8;
+// 16 points per leaf: 4 % less CPU per localizer scan than 8 (belgioioso, one core).
+constexpr std::uint32_t kLeafSize = 16;
 }
 
 KdTree2D::KdTree2D(const std::vector<Eigen::Vector2d>& points) { build(points); }

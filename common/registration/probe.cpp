@@ -10,13 +10,10 @@
 namespace umbra::registration {
 namespace {
 
-// Truncated quadratic cost of all source points at `pose`, correspondences afresh.
-double cost_at(const ReferenceScan& reference, const ScanPoints& source, const Pose2& pose, const IcpPrior& prior,
-               const IcpConfig& config, double truncation) {
-  std::vector<Correspondence> pairs;
-  find_correspondences(reference, source, pose, prior, config, &pairs);
+// Truncated quadratic cost of all source points with these correspondences.
+double truncated_cost(const std::vector<Correspondence>& pairs, std::size_t points, double truncation) {
   const double t2 = truncation * truncation;
-  double cost = t2 * static_cast<double>(source.size() - pairs.size());
+  double cost = t2 * static_cast<double>(points - pairs.size());
   for (const auto& c : pairs) cost += std::min(c.residual * c.residual, t2);
   return cost;
 }
@@ -24,7 +21,8 @@ double cost_at(const ReferenceScan& reference, const ScanPoints& source, const P
 }  // namespace
 
 DirectionProbe probe_directions(const ReferenceScan& reference, const ScanPoints& source, const Pose2& pose,
-                                const IcpPrior& prior, const Information& info, double lever_m,
+                                const IcpPrior& prior, const std::vector<Correspondence>& pairs,
+                                const Information& info, double lever_m,
                                 double rms_residual_m, const IcpConfig& config) {
   DirectionProbe out;
   if (config.probe_step_m <= 0.0 || info.weight_sum <= 0.0) return out;
@@ -34,7 +32,9 @@ DirectionProbe probe_directions(const ReferenceScan& reference, const ScanPoints
   if (eig.info() != Eigen::Success) return out;
   out.strongest_eigenvalue = eig.eigenvalues()(2);
   const double truncation = std::max(3.0 * rms_residual_m, 0.05);
-  const double c0 = cost_at(reference, source, pose, prior, config, truncation);
+  const double c0 = truncated_cost(pairs, source.size(), truncation);
+  std::vector<Correspondence> moved_pairs;  // correspondences afresh at each moved pose
+  moved_pairs.reserve(pairs.size());
   // Cost change at +- probe_step_m along a unit direction of the scaled space.
   struct Rise {
     double mean = 0.0, lowest = 0.0;
@@ -45,7 +45,8 @@ DirectionProbe probe_directions(const ReferenceScan& reference, const ScanPoints
     r.lowest = std::numeric_limits<double>::infinity();
     for (double sign : {1.0, -1.0}) {
       const Pose2 moved(pose.x + sign * step.x(), pose.y + sign * step.y(), wrap_angle(pose.heading + sign * step.z()));
-      const double d = cost_at(reference, source, moved, prior, config, truncation) - c0;
+      find_correspondences(reference, source, moved, prior, config, &moved_pairs);
+      const double d = truncated_cost(moved_pairs, source.size(), truncation) - c0;
       r.mean += 0.5 * d, r.lowest = std::min(r.lowest, d);
     }
     return r;

@@ -162,3 +162,53 @@ TEST(SelfCheck, AnEmptyOrSingleFrameMapHasNoFiguresAndReadsOk) {
 
 }  // namespace
 }  // namespace umbra::mapping
+
+namespace umbra::mapping {
+namespace {
+
+// The second lap's frames, kept out of the map as the frame budget's revisits.
+std::vector<MapFrame> second_lap(Map* map) {
+  const std::size_t half = map->frames.size() / 2;
+  std::vector<MapFrame> revisits(map->frames.begin() + static_cast<std::ptrdiff_t>(half), map->frames.end());
+  map->frames.resize(half);
+  return revisits;
+}
+
+TEST(SelfCheck, RevisitsKeptOutOfTheMapCountAsIfTheMapHeldThem) {
+  const World world = umbra::testing::city_block_world();
+  const std::vector<Pose2> truth = umbra::testing::two_laps_around_the_block();
+  for (double degrees : {0.0, 2.0}) {
+    const Map whole = map_at(world, truth, bend(truth, degrees));
+    Map first = whole;
+    std::vector<MapFrame> revisits = second_lap(&first);
+    std::reverse(revisits.begin(), revisits.end());  // any order: they are put in time order
+    const MapSelfCheck all = self_check(whole, {});
+    const MapSelfCheck split = self_check(first, {}, SelfCheckConfig{}, revisits);
+    EXPECT_EQ(split.neighbour_pairs, all.neighbour_pairs);
+    EXPECT_EQ(split.revisit_pairs, all.revisit_pairs);
+    EXPECT_NEAR(split.revisit_residual_median_m, all.revisit_residual_median_m, 1e-12);
+    EXPECT_NEAR(split.neighbour_residual_median_m, all.neighbour_residual_median_m, 1e-12);
+    EXPECT_EQ(split.ok(), degrees == 0.0);
+    // Without its revisits the first lap alone shows few places twice (where it closes).
+    EXPECT_LT(self_check(first, {}).revisit_pairs, 0.1 * all.revisit_pairs);
+  }
+}
+
+TEST(SelfCheck, RevisitsAFewCentimetresAboveTheNeighbourLevelReadOk) {
+  const World world = umbra::testing::city_block_world();
+  const std::vector<Pose2> truth = umbra::testing::two_laps_around_the_block();
+  for (double shift_m : {0.02, 0.15}) {
+    std::vector<Pose2> poses = truth;  // the second lap moved diagonally: passes disagree
+    for (std::size_t k = poses.size() / 2; k < poses.size(); ++k) poses[k].x += shift_m, poses[k].y += shift_m;
+    const MapSelfCheck c = self_check(map_at(world, truth, poses), {});
+    EXPECT_GT(c.revisit_residual_median_m, 2.0 * c.neighbour_residual_median_m) << shift_m;  // the ratio alone: suspect
+    EXPECT_EQ(c.ok(), shift_m < 0.05) << shift_m << ": revisits " << c.revisit_residual_median_m << " m, neighbours "
+                                      << c.neighbour_residual_median_m << " m";
+    SelfCheckConfig ratio_only;
+    ratio_only.min_revisit_excess_m = 0.0;
+    EXPECT_FALSE(self_check(map_at(world, truth, poses), {}, ratio_only).ok());
+  }
+}
+
+}  // namespace
+}  // namespace umbra::mapping
