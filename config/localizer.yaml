@@ -98,9 +98,9 @@ icp:
   # use the paper's M-estimator weights (else all weights 1) (true | false)
   m_estimator: true
   # converged when an iteration moves less than this ... [m] ([1e-09, 1.0])
-  convergence_translation_m: 0.001
+  convergence_translation_m: 5e-04
   # ... and turns less than this [rad] ([1e-10, 1.0])
-  convergence_rotation_rad: 1e-04
+  convergence_rotation_rad: 5e-05
   # ... or when a step is shorter than this fraction of the estimate's own sigma [sigma] ([0.0, 1.0])
   convergence_sigma_fraction: 0.01
   # probe the cost this far along the weakest and strongest directions to measure real information (0: off) [m] ([0.0, 10.0])

@@ -28,9 +28,9 @@
 
 namespace umbra::localization {
 
-/// The mapper's robust ICP, stopping once a step is below 1 mm and 0.1 mrad: far below
-/// its sigma floors (5 mm, 0.5 mrad), and 26 % fewer iterations per scan than the
-/// mapper's 0.1 mm / 0.01 mrad (belgioioso: 8.4 -> 6.2 per match, same poses to 1 mm).
+/// The mapper's robust ICP, stopping once a step is below 0.5 mm and 0.05 mrad (the
+/// mapper: 0.1 mm, 0.01 mrad), well below its sigma floors (5 mm, 0.5 mrad): 18 % fewer
+/// iterations per match on belgioioso (8.4 -> 6.9), 16 % less CPU per scan.
 registration::IcpConfig per_scan_icp_config();
 
 struct MapMatcherConfig {
