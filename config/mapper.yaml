@@ -139,10 +139,12 @@ network:
   robust_scale: 3.0
   # registration constraints further than this from the solution are dropped and the map solved again [sigma] ([0.1, 1e+06])
   max_mahalanobis: 4.0
-  # rescale registration and odometry covariances to their residuals (variance components) (true | false)
+  # rescale the registration covariances to their residuals (variance components; the frames' covariances also by the residuals' redundancy) (true | false)
   calibrate_covariances: true
   # variance component rounds at most [count] ([0.0, 20.0])
   calibration_rounds: 3
+  # the frames' covariances count the registrations of one scan as one (covariance intersection: their errors are shared) (true | false)
+  shared_scan_errors: true
   sequential:
     # register each frame with this many predecessors [frames] ([1.0, 100.0])
     neighbours: 3

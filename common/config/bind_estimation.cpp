@@ -139,9 +139,11 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
         "Cauchy kernel scale on registration constraints");
   p.add(k + "max_mahalanobis", &c.max_mahalanobis, {0.1, 1e6}, "sigma",
         "registration constraints further than this from the solution are dropped and the map solved again");
-  p.add(k + "calibrate_covariances", &c.calibrate_covariances,
-        "rescale registration and odometry covariances to their residuals (variance components)");
-  p.add(k + "calibration_rounds", &c.calibration_rounds, {0, 20}, "count", "variance component rounds at most");
+  p.add(k + "calibrate_covariances", &c.calibration.enabled,
+        "rescale the registration covariances to their residuals (variance components; the frames' covariances also by the residuals' redundancy)");
+  p.add(k + "calibration_rounds", &c.calibration.rounds, {0, 20}, "count", "variance component rounds at most");
+  p.add(k + "shared_scan_errors", &c.calibration.shared_scan_errors,
+        "the frames' covariances count the registrations of one scan as one (covariance intersection: their errors are shared)");
   p.add(k + "sequential.neighbours", &c.sequential.neighbours, {1, 100}, "frames",
         "register each frame with this many predecessors");
   p.add(k + "sequential.local_map_path_m", &c.sequential.local_map_path_m, {0.0, 1000.0}, "m",

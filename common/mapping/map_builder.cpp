@@ -35,7 +35,6 @@ class Builder {
   /// network has neither GPS nor pose priors to hold it.
   bool check_drives();
   void build_network();
-  void calibrate();
   std::size_t drop_outliers(const std::vector<double>& mahalanobis);
   /// kIncremental: while closing loops (few rounds, GPS seen so far); kRobust: the whole
   /// network with robust kernels; kFinal: inliers by least squares, with covariances.
@@ -62,7 +61,7 @@ class Builder {
   const ProgressCallback& progress_;
   FrontEnd front_;
   LoopCloser loops_;
-  double registration_scale_ = 1.0;  // variance components (calibrate())
+  double registration_scale_ = 1.0;  // variance components (covariance_calibration.hpp)
   double odometry_scale_ = 1.0;
   std::size_t gps_seen_ = 0;
   std::vector<int> map_frames_;  // ascending: the frames that hold their place (frame_budget.hpp)
@@ -330,34 +329,13 @@ optimization::OptimizationResult Builder::solve(int node_limit, Solve mode, int 
   if (mode == Solve::kIncremental) oc.max_rounds = std::min(oc.max_rounds, 3);
   const auto t0 = Clock::now();
   optimization::OptimizationResult r = optimization::optimize(graph, oc);
+  if (final) shared_error_covariances(graph, network_.links(), oc, config_.calibration, &r);
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   if (mode == Solve::kIncremental) (first_free > 0 ? result_.local_solve_s : result_.incremental_solve_s) += seconds;
   if (r.ok())
     for (int k = 0; k < node_limit; ++k) network_.pose(k) = r.poses[static_cast<std::size_t>(k)];
   if (mode == Solve::kIncremental) ++(first_free > 0 ? result_.local_solves : result_.incremental_solves);
   return r;
-}
-
-// Robust variance component estimation: after a solve, the squared Mahalanobis distance
-// of a class of constraints should follow chi-square with 3 dof (median 2.366); the
-// class's covariances are scaled until it does.
-void Builder::calibrate() {
-  constexpr double kMedianChi2Dof3 = 2.3660;
-  const auto& links = network_.links();
-  for (int round = 0; round < config_.calibration_rounds; ++round) {
-    const optimization::OptimizationResult r = solve(network_.size(), Solve::kRobust);
-    if (!r.ok()) return;
-    std::vector<double> reg;
-    for (std::size_t k = 0; k < links.size() && k < r.mahalanobis.relative.size(); ++k)
-      if (links[k].kind != NetworkEdge::Kind::kOdometry)
-        reg.push_back(r.mahalanobis.relative[k] * r.mahalanobis.relative[k]);
-    // Only registration: odometry errors are systematic (scale, turn bias), so its
-    // residuals say little about its variance; the front end measured its spread.
-    if (reg.empty()) return;
-    const double f_reg = median(std::move(reg)) / kMedianChi2Dof3;
-    registration_scale_ *= f_reg;
-    if (std::abs(f_reg - 1.0) < 0.1) return;
-  }
 }
 
 std::size_t Builder::drop_outliers(const std::vector<double>& mahalanobis) {
@@ -435,7 +413,7 @@ MappingResult Builder::run() {
   time_stage("dense overlap", t0);
 
   t0 = Clock::now();
-  if (config_.calibrate_covariances) calibrate();
+  calibrate_registration(network_.links(), config_.calibration, &registration_scale_, [&] { return solve(n, Solve::kRobust); });
   result_.registration_scale = registration_scale_ * config_.icp_covariance_scale;
   result_.odometry_scale = odometry_scale_;
   // The robust solve finds the registration constraints the network contradicts; they

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "filter/motion_model.hpp"
+#include "mapping/covariance_calibration.hpp"
 #include "mapping/gps_anchor.hpp"
 #include "mapping/drives.hpp"
 #include "mapping/frame_budget.hpp"
@@ -45,11 +46,9 @@ struct MappingConfig {
   optimization::OptimizerConfig optimizer;
   double robust_scale = 3.0;      ///< Cauchy kernel on registration constraints (Mahalanobis)
   double max_mahalanobis = 4.0;   ///< registration constraints beyond this after the solve are dropped
-  /// Rescale the registration and odometry covariances so that their residuals after
-  /// the solve match their claimed uncertainty (robust variance component estimation:
-  /// median squared Mahalanobis distance = median of chi-square with 3 dof).
-  bool calibrate_covariances = true;
-  int calibration_rounds = 3;
+  /// The registration covariances' level from their residuals, and the registrations of
+  /// one scan fused as correlated (covariance_calibration.hpp).
+  CovarianceCalibrationConfig calibration;
   bool odometry_constraints = true;    ///< keep consecutive frames tied where registration fails
   /// Frames with a pose prior (an earlier map's, mapper --update): their stored poses as
   /// odometry constraints between consecutive frames.
