@@ -359,7 +359,7 @@ self_check:
   # suspect when more neighbour pairs than this share are degenerate ([0.0, 1.0])
   max_degenerate_share: 0.5
   # suspect when a frame's own position sigma (sqrt(var x + var y)) exceeds this [m] ([0.001, 1e+06])
-  max_frame_sigma_m: 0.5
+  max_frame_sigma_m: 0.8
 
 output:
   # width of the map picture (0: none) [px] ([0.0, 20000.0])

@@ -31,24 +31,8 @@ void add_old_map(DriveSet* set, const Map& old, const std::string& path, const U
     const std::string own = d < old.drives.size() ? old.drives[d] : std::string();
     set->labels.push_back(!own.empty() ? own : drives == 1 ? path : path + " drive " + std::to_string(d));
   }
-  // Per drive, the sum of the frames' position information (the share's denominator).
-  std::vector<double> information(drives, 0.0);
-  for (const MapFrame& f : old.frames) {
-    ++set->frames_per_drive[f.drive];
-    information[f.drive] += position_information(f.covariance, config);
-  }
-  set->frames.reserve(old.frames.size());
-  for (const MapFrame& f : old.frames) {
-    const int frame = static_cast<int>(set->frames.size());
-    double scale = 1.0;
-    if (config.prior_anchors > 0.0)
-      scale = information[f.drive] / (config.prior_anchors * position_information(f.covariance, config));
-    set->frames.push_back({f.timestamp_s, f.pose, f.scan, static_cast<int>(f.drive)});
-    set->priors.push_back({frame, f.pose,
-                           mapping::prior_covariance(std::max(scale, 1.0) * f.covariance, config.min_prior_sigma_m,
-                                                     deg_to_rad(config.min_prior_sigma_deg))});
-  }
   // The fixes the old map was anchored by anchor it again (maps that kept them).
+  std::vector<std::vector<mapping::GpsObservation>> fixes(drives);
   for (const MapFix& m : old.fixes) {
     const MapFrame& f = old.frames[m.frame];
     mapping::GpsObservation g;
@@ -58,7 +42,32 @@ void add_old_map(DriveSet* set, const Map& old, const std::string& path, const U
     g.odometry = f.pose * m.offset;  // the loaded drive's odometry frame is the map frame
     g.drive = static_cast<int>(f.drive);
     set->gps.push_back(g);
+    fixes[f.drive].push_back(g);
     ++set->fixes_per_drive[f.drive];
+  }
+  // Per drive, the sum of the frames' position information (the share's denominator)
+  // and the anchors its priors are worth: prior_anchors per GPS window it kept, at least
+  // prior_anchors.
+  std::vector<double> information(drives, 0.0), anchors(drives, config.prior_anchors);
+  for (const MapFrame& f : old.frames) {
+    ++set->frames_per_drive[f.drive];
+    information[f.drive] += position_information(f.covariance, config);
+  }
+  for (std::size_t d = 0; d < drives; ++d) {
+    std::sort(fixes[d].begin(), fixes[d].end(), [](const auto& a, const auto& b) { return a.timestamp_s < b.timestamp_s; });
+    const std::size_t windows = mapping::split_windows(fixes[d], config.window_gap_s).size();
+    anchors[d] *= static_cast<double>(std::max<std::size_t>(windows, 1));
+  }
+  set->frames.reserve(old.frames.size());
+  for (const MapFrame& f : old.frames) {
+    const int frame = static_cast<int>(set->frames.size());
+    double scale = 1.0;
+    if (config.prior_anchors > 0.0)
+      scale = information[f.drive] / (anchors[f.drive] * position_information(f.covariance, config));
+    set->frames.push_back({f.timestamp_s, f.pose, f.scan, static_cast<int>(f.drive)});
+    set->priors.push_back({frame, f.pose,
+                           mapping::prior_covariance(std::max(scale, 1.0) * f.covariance, config.min_prior_sigma_m,
+                                                     deg_to_rad(config.min_prior_sigma_deg))});
   }
   set->loaded_drives = drives;
 }
