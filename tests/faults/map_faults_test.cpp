@@ -89,13 +89,19 @@ TEST(MapperKilledMidWrite, PreviousMapStaysIntactAndLoads) {
   const std::size_t frames_before = io::read_map(target).frames.size();
   const std::vector<std::string> argv = {bin("mapper"), "--log", dir + "again.log.gz", "--config", sensor_config(),
                                          "--out", target, "--no-picture", "--quiet"};
+  // The clean run's time now, not the suite's cached baseline: the machine's load changes
+  // it, and kills timed by a slower run's clock land after a faster run has finished.
+  const RunResult clean = run(argv);
+  expect_success(clean);
+  fs::copy_file(s.map, target, fs::copy_options::overwrite_existing);
+  ASSERT_EQ(read_text(target), before);
   // Fractions of the clean run's time; < 0: kill when the temporary map file appears.
   const std::vector<double> moments = {0.1, 0.3, 0.5, 0.7, 0.85, 0.95, 1.0, -1.0, -1.0};
   int killed = 0, mid_write = 0, finished = 0;
   for (const double f : moments) {
     Child child(argv, dir + "out.txt", dir + "err.txt");
     if (f >= 0) {
-      while (child.running() && child.elapsed() < f * s.mapper_seconds)
+      while (child.running() && child.elapsed() < f * clean.seconds)
         std::this_thread::sleep_for(std::chrono::microseconds(200));
     } else {
       while (child.running() && temporaries(dir).empty() && child.elapsed() < kRunTimeout_s)
