@@ -221,6 +221,8 @@ network:
     global_solve_spacing_m: 25.0
     # ... or once per this travel per frame in the network (constant solve cost per metre) [m/frame] ([0.0, 1e+06])
     global_solve_spacing_per_frame_m: 0.02
+    # a large correction onto places revisited before solves the drive's frames since it last closed, not the whole network (true | false)
+    local_large_corrections: true
     # a frame with a small closure takes the pose the closure gives it (true | false)
     snap_to_closures: false
     # above this prediction sigma a correlative search seeds the loop match [m] ([0.0, 1000.0])
@@ -261,6 +263,18 @@ network:
     heading_deg: 30.0
     # revisits of map frames that had this many already leave no link in the network [passes] ([0.0, 1e+06])
     visits_per_frame: 2
+    # revisit by the nearest map frame to where the closures place a frame (place grid), not only by the closure's own (true | false)
+    by_place: true
+    # after a ghost: ICP against this many nearest map frames, like the localizer ... [frames] ([0.0, 100.0])
+    follow_frames: 2
+    # ... within this distance ... [m] ([0.0, 100.0])
+    follow_radius_m: 6.0
+    # ... and heading of the prediction ... [deg] ([0.0, 180.0])
+    follow_heading_deg: 45.0
+    # ... with this prediction sigma ... [m] ([0.001, 100.0])
+    follow_sigma_translation_m: 0.2
+    # ... and this one in heading [deg] ([0.001, 180.0])
+    follow_sigma_rotation_deg: 1.5
   dense:
     # register every remaining overlapping pair before the final solve (true | false)
     enabled: true

@@ -71,6 +71,13 @@ std::string format_summary(const CollectedDrive& d, const mapping::MappingResult
   s += format("  budget     %zu of %zu frames kept as map frames; %zu only revisited a map frame's place (%zu of them "
               "left no link: their places had their share of visits)\n",
               r->map_frames.size(), r->map_frames.size() + r->revisits, r->revisits, r->ghosts);
+  const auto& c = r->costs;
+  s += format("  costs      registration CPU: front end %.2fs and loop closing %.2fs (%zu frames), following on the map "
+              "%.2fs (%zu of %zu frames), solves %.2fs whole (%zu: %zu new places, %zu large corrections, %zu GPS) "
+              "+ %.2fs local (%zu large corrections of the drive's own drift among them)\n",
+              c.front_end_s, c.loop_closing_s, c.full_steps, c.following_s, r->followed, c.follow_attempts,
+              c.global_solves_s, c.whole_for_news + c.whole_for_large + c.whole_for_gps, c.whole_for_news,
+              c.whole_for_large, c.whole_for_gps, c.local_solves_s, c.large_made_local);
   s += format("  network    sequential %zu/%zu, loops %zu/%zu, dense %zu/%zu (kept/tried); %zu registration constraints "
            "dropped as outliers after the solve\n",
            r->sequential.kept, r->sequential.tried, r->loops.kept, r->loops.tried, r->dense.kept, r->dense.tried,

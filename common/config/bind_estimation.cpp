@@ -229,6 +229,8 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
         "closures onto map frames no pass revisited solve the whole network, at most once per this travel ...");
   p.add(k + "loops.global_solve_spacing_per_frame_m", &l.global_solve_spacing_per_frame_m, {0.0, 1e6}, "m/frame",
         "... or once per this travel per frame in the network (constant solve cost per metre)");
+  p.add(k + "loops.local_large_corrections", &l.local_large_corrections,
+        "a large correction onto places revisited before solves the drive's frames since it last closed, not the whole network");
   p.add(k + "loops.snap_to_closures", &l.snap_to_closures,
         "a frame with a small closure takes the pose the closure gives it");
   p.add(k + "loops.correlative_above_sigma_m", &l.correlative_above_sigma_m, {0.0, 1000.0}, "m",
@@ -250,6 +252,16 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
   p.add(k + "budget.heading_deg", &b.heading_deg, {0.0, 180.0}, "deg", "... and this close in heading is a revisit");
   p.add(k + "budget.visits_per_frame", &b.visits_per_frame, {0, 1000000}, "passes",
         "revisits of map frames that had this many already leave no link in the network");
+  p.add(k + "budget.by_place", &b.by_place,
+        "revisit by the nearest map frame to where the closures place a frame (place grid), not only by the closure's own");
+  p.add(k + "budget.follow_frames", &b.follow_frames, {0, 100}, "frames",
+        "after a ghost: ICP against this many nearest map frames, like the localizer ...");
+  p.add(k + "budget.follow_radius_m", &b.follow_radius_m, {0.0, 100.0}, "m", "... within this distance ...");
+  p.add(k + "budget.follow_heading_deg", &b.follow_heading_deg, {0.0, 180.0}, "deg", "... and heading of the prediction ...");
+  p.add(k + "budget.follow_sigma_translation_m", &b.follow_sigma_translation_m, {0.001, 100.0}, "m",
+        "... with this prediction sigma ...");
+  p.add(k + "budget.follow_sigma_rotation_deg", &b.follow_sigma_rotation_deg, {0.001, 180.0}, "deg",
+        "... and this one in heading");
   auto& d = c.dense;
   p.add(k + "dense.enabled", &d.enabled, "register every remaining overlapping pair before the final solve");
   p.add(k + "dense.passes", &d.passes, {0, 20}, "count", "register, solve and repeat from the better poses");

@@ -16,6 +16,24 @@ bool is_revisit(const std::vector<Link>& closures, const FrameBudgetConfig& conf
   return false;
 }
 
+int revisited_place(const Network& network, const PlaceGrid& grid, int k, const std::vector<Link>& closures,
+                    bool on_map, int last_frame, const FrameBudgetConfig& config) {
+  if (!config.enabled || last_frame < 0) return -1;
+  Pose2 pose = network.pose(k);
+  const bool placed = pose_from_closures(network, closures, &pose);
+  if (!placed && !on_map) return -1;
+  if (config.by_place) {
+    const int near = grid.nearest(pose, config.radius_m, deg_to_rad(config.heading_deg), network.poses(), last_frame);
+    if (near >= 0) return near;
+  }
+  const double max_heading_rad = deg_to_rad(config.heading_deg);
+  for (const auto& l : closures)
+    if (std::hypot(l.measurement.x, l.measurement.y) <= config.radius_m &&
+        std::abs(wrap_angle(l.measurement.heading)) <= max_heading_rad)
+      return l.from;
+  return -1;
+}
+
 bool pose_from_closures(const Network& network, const std::vector<Link>& closures, Pose2* pose) {
   const Link* best = nullptr;
   for (const auto& l : closures)

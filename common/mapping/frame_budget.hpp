@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mapping/network.hpp"
+#include "mapping/place_grid.hpp"
 
 namespace umbra::mapping {
 
@@ -21,11 +22,34 @@ struct FrameBudgetConfig {
   /// follow the drive on the map but leave no link in the network, so the network stops
   /// growing over a place driven again and again (never inside a GPS window).
   int visits_per_frame = 2;
+  /// The revisit test by place (place_grid.hpp): a frame whose closures place it within
+  /// radius_m and heading_deg of any map frame revisits that map frame's place, not only
+  /// when a closure happened to reach that very map frame (a later pass on another
+  /// lateral line rarely closes onto its nearest map frame). Off: closures only.
+  bool by_place = true;
+  /// A ghost's successor follows the drive on the map like the localizer does: ICP
+  /// from the odometry's prediction against the nearest follow_frames map frames within
+  /// follow_radius_m and follow_heading_deg, with these prediction sigmas (no
+  /// correlative search, no candidate search over the map).
+  int follow_frames = 2;
+  double follow_radius_m = 6.0;
+  double follow_heading_deg = 45.0;
+  double follow_sigma_translation_m = 0.2;
+  double follow_sigma_rotation_deg = 1.5;
 };
 
 /// True when one of `closures` (links from a map frame to frame k) places frame k within
 /// the budget's radius and heading of that map frame.
 bool is_revisit(const std::vector<Link>& closures, const FrameBudgetConfig& config);
+
+/// The map frame whose place frame k revisits, -1 when none: the map frame of an earlier
+/// pass (index <= last_frame) in `grid` nearest the pose the closures give
+/// (pose_from_closures) within radius_m and heading_deg (by_place), else the map frame of
+/// a closure is_revisit() accepts. A frame without closures revisits the map frame
+/// nearest its estimate only when its predecessor revisited (`on_map`: the estimate
+/// hangs on the map); otherwise the map did not place it and it revisits nothing.
+int revisited_place(const Network& network, const PlaceGrid& grid, int k, const std::vector<Link>& closures,
+                    bool on_map, int last_frame, const FrameBudgetConfig& config);
 
 /// The pose of frame k the closures imply: through the closure with the smallest
 /// covariance (trace) from its map frame's current estimate. False when there is none.

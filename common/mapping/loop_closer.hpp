@@ -42,6 +42,10 @@ struct LoopClosureConfig {
   int local_solve_frames = 50;            ///< ... the last this many frames, the rest held (0: all),
   double global_solve_spacing_m = 25.0;   ///< ... the whole network at most once per this travel ...
   double global_solve_spacing_per_frame_m = 0.02;  ///< ... or this per frame in the network
+  /// A confirmed large correction whose closures reach only places an earlier pass has
+  /// revisited is the drive's own drift since it last hung on the map: those frames are
+  /// solved with the map held (at most 4 x local_solve_frames; otherwise the whole network).
+  bool local_large_corrections = true;
   /// A frame with a small closure takes the pose it gives (ghosts always do). Off: on the
   /// real drives a single closure moved the newest frame more often wrongly than rightly.
   bool snap_to_closures = false;

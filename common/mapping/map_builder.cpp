@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <utility>
 
+#include "core/angles.hpp"
 #include "core/order_statistics.hpp"
 #include "mapping/drives.hpp"
 
@@ -12,6 +14,22 @@ namespace umbra::mapping {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Process CPU time, s.
+double cpu_s() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+// Adds the CPU time of its scope to *total.
+class CpuTimer {
+ public:
+  explicit CpuTimer(double* total) : total_(total), start_(cpu_s()) {}
+  ~CpuTimer() { *total_ += cpu_s() - start_; }
+  CpuTimer(const CpuTimer&) = delete;
+  CpuTimer& operator=(const CpuTimer&) = delete;
+
+ private:
+  double* total_;
+  double start_;
+};
 
 class Builder {
  public:
@@ -22,7 +40,7 @@ class Builder {
         priors_(priors), drives_(drives), config_(config), progress_(progress),
         front_(config.sequential, config.odometry_noise, config.icp, config.loops.correlative,
                config.icp_covariance_scale),
-        loops_(config.loops, config.dense, config.icp, config.icp_covariance_scale) {
+        loops_(config.loops, config.dense, config.icp, config.icp_covariance_scale), grid_(config.budget.radius_m) {
     if (!priors.empty()) has_prior_.assign(frames.size(), false);
     for (const auto& p : priors) has_prior_[static_cast<std::size_t>(p.frame)] = true;
   }
@@ -42,6 +60,8 @@ class Builder {
   enum class Solve { kIncremental, kRobust, kFinal };
   /// Nodes below `first_free` are held where they are.
   optimization::OptimizationResult solve(int node_limit, Solve mode, int first_free = 0);
+  optimization::OptimizationResult solve_local(int node_limit, int first_free);
+  bool gps_between(int first, int last) const;  // a fix near frames [first, last] in time
   void report(const std::string& stage, std::size_t done, std::size_t total) const {
     if (progress_) progress_(stage, done, total);
   }
@@ -82,8 +102,12 @@ class Builder {
   LoopCloser::Correction close_loops(int k, bool snap, std::vector<Link>* closures);
   bool register_frame(int k, bool near_gps);
   bool follow_on_map(int k, bool near_gps, bool* resolve);
-  bool saturated(const std::vector<Link>& closures, bool near_gps) const;
+  bool saturated(int place, bool near_gps) const;
+  void count_visit(int k, int place, const std::vector<Link>& closures);
+  PlaceGrid grid_;  // the map frames by place
   int first_free(int k, const std::vector<Link>& closures);
+  int drift_span(int k, std::size_t first_link, int anchor) const;
+  int last_anchor_ = 0;  // the last frame a closure placed on the map
   double last_global_solve_m_ = -1e18;
   bool is_ghost_link(const Link& l) const { return role(l.from) == Role::kGhost || role(l.to) == Role::kGhost; }
 };
@@ -144,20 +168,28 @@ void Builder::build_network() {
   places_.assign(static_cast<std::size_t>(std::max(n, 1)), Place{});
   places_.front().role = Role::kMapFrame;
   map_frames_.assign(1, 0);
+  grid_.rebuild(map_frames_, network_.poses());
   for (int k = 1; k < n; ++k) {
     report("registration", static_cast<std::size_t>(k), static_cast<std::size_t>(n));
     const bool near_gps = in_gps_window(network_.frame(k).timestamp_s, windows);
     bool resolve = false;
     const bool same_drive = network_.frame(k).drive == network_.frame(k - 1).drive;
-    if (role(k - 1) != Role::kGhost || !same_drive || prior_at(k) || !follow_on_map(k, near_gps, &resolve))
-      resolve = register_frame(k, near_gps) || resolve;
+    bool followed = false;
+    if (role(k - 1) == Role::kGhost && same_drive && !prior_at(k)) {
+      CpuTimer timer(&result_.costs.following_s);
+      ++result_.costs.follow_attempts;
+      followed = follow_on_map(k, near_gps, &resolve);
+    }
+    if (!followed) resolve = register_frame(k, near_gps) || resolve;
     if (k - lag >= 0 && role(k - lag) != Role::kMapFrame) network_.release_reference(k - lag);
     // A new GPS window (the exit of the blocked area) corrects the drift like a loop does.
     std::size_t seen = 0;
     for (const auto& w : windows)
       if (gps_[w.begin].timestamp_s <= network_.frame(k).timestamp_s) ++seen;
-    if (seen > gps_seen_) resolve = resolve || seen > 1, gps_seen_ = seen;
-    if (resolve) {
+    bool window = false;
+    if (seen > gps_seen_) window = seen > 1, gps_seen_ = seen;
+    if (resolve || window) ++(window ? result_.costs.whole_for_gps : result_.costs.whole_for_large);
+    if (resolve || window) {
       solve(k + 1, Solve::kIncremental);
       loops_.reset();
     }
@@ -185,17 +217,50 @@ bool Builder::register_frame(int k, bool near_gps) {
   // Frames of an earlier map: their stored poses step to step are no odometry (they
   // already hold the registration the front end measures again), unless configured.
   const bool odometry = config_.odometry_constraints && (config_.odometry_between_prior_frames || !prior_at(k));
-  loops_.travelled(front_.add_frame(k, odometry, &network_, role(k - 1) == Role::kGhost));
+  ++result_.costs.full_steps;
+  {
+    CpuTimer timer(&result_.costs.front_end_s);
+    loops_.travelled(front_.add_frame(k, odometry, &network_, role(k - 1) == Role::kGhost));
+  }
   std::vector<Link> closures;
-  const LoopCloser::Correction c = close_loops(k, config_.loops.snap_to_closures, &closures);
+  LoopCloser::Correction c = LoopCloser::Correction::kNone;
+  {
+    CpuTimer timer(&result_.costs.loop_closing_s);
+    c = close_loops(k, config_.loops.snap_to_closures, &closures);
+  }
+  const int anchor = last_anchor_;
+  if (!closures.empty()) last_anchor_ = k;
   // A small correction: the recent frames follow the map, which stays where it is (a
   // solve of the last frames only, its cost independent of the network's size).
   if (c == LoopCloser::Correction::kSmall) {
     solve(k + 1, Solve::kIncremental, first_free(k, closures));
     loops_.reset();
   }
+  bool whole = c == LoopCloser::Correction::kLarge;
+  const int span_first = whole ? drift_span(k, step_first, anchor) : 0;
+  if (span_first > 0) {
+    solve(k + 1, Solve::kIncremental, span_first);
+    loops_.reset();
+    whole = false, ++result_.costs.large_made_local;
+  }
   place_frame(k, closures, near_gps, step_first);
-  return c == LoopCloser::Correction::kLarge;
+  return whole;
+}
+
+// A large correction onto places the map has refined before is the drive's own drift
+// since it last hung on the map (frame `anchor`): the frames since then are solved with
+// the map held. 0 (the whole network) when a closure reaches a place no pass has
+// revisited (news about the map's shape) or the drift spans more than 4 local solves.
+int Builder::drift_span(int k, std::size_t first_link, int anchor) const {
+  const LoopClosureConfig& lc = config_.loops;
+  if (!lc.local_large_corrections || lc.local_solve_frames <= 0) return 0;
+  const auto& links = network_.links();
+  for (std::size_t i = first_link; i < links.size(); ++i)
+    if (links[i].kind == NetworkEdge::Kind::kLoop && places_[static_cast<std::size_t>(links[i].from)].visits == 0)
+      return 0;
+  const int first = std::min(k + 1 - lc.local_solve_frames, anchor);
+  if (first < 1 || k + 1 - first > 4 * lc.local_solve_frames) return 0;
+  return first;
 }
 
 // After a ghost the drive is on a saturated part of the map: frame k is placed by the
@@ -203,24 +268,37 @@ bool Builder::register_frame(int k, bool near_gps) {
 // When that makes it a ghost too, nothing else is needed (false otherwise: the links it
 // got are taken back and the full step runs).
 bool Builder::follow_on_map(int k, bool near_gps, bool* resolve) {
+  const FrameBudgetConfig& fb = config_.budget;
   const std::size_t first = network_.links().size();
   const Pose2 step = network_.frame(k - 1).odometry.between(network_.frame(k).odometry);
-  network_.pose(k) = network_.pose(k - 1) * step;
+  const Pose2 predicted = network_.pose(k - 1) * step;
+  network_.pose(k) = predicted;
   const double length = std::hypot(step.x, step.y);
   network_.set_travel(k, network_.travel(k - 1) + length);
   loops_.travelled(length);
-  std::vector<Link> closures;
-  const LoopCloser::Correction c = close_loops(k, true, &closures);  // nothing else places a ghost
-  const bool ghost = c != LoopCloser::Correction::kLarge && is_revisit(closures, config_.budget) &&
-                     saturated(closures, near_gps);
-  if (!ghost) {
-    network_.remove_links_from(first, [k](const Link& l) { return l.to == k || l.from == k; });
-    *resolve = c == LoopCloser::Correction::kLarge;
-    return false;
+  registration::IcpPrior prior;
+  prior.sigma_translation_m = fb.follow_sigma_translation_m;
+  prior.sigma_rotation_rad = deg_to_rad(fb.follow_sigma_rotation_deg);
+  const auto near = grid_.near(predicted, fb.follow_radius_m, deg_to_rad(fb.follow_heading_deg), network_.poses(),
+                               static_cast<std::size_t>(std::max(0, fb.follow_frames)), k - config_.loops.min_index_gap);
+  for (int i : near) {
+    prior.guess = network_.pose(i).between(predicted);
+    network_.try_link(network_.reference(i), i, k, prior, NetworkEdge::Kind::kLoop, config_.loops.min_inlier_ratio,
+                      config_.icp, config_.icp_covariance_scale);
   }
+  // A ghost leaves no link: its closures are kept for when it rejoins the network.
+  std::vector<Link> closures = network_.remove_links_from(first, [](const Link&) { return true; });
+  const int place = revisited_place(network_, grid_, k, closures, false, k - config_.loops.min_index_gap, fb);
+  Pose2 snapped;
+  if (place < 0 || !saturated(place, near_gps) || !pose_from_closures(network_, closures, &snapped)) {
+    *resolve = false;
+    return false;  // the full step runs from the same prediction
+  }
+  network_.pose(k) = snapped, loops_.reset(), last_anchor_ = k;
   Place& me = places_[static_cast<std::size_t>(k)];
   me.role = Role::kGhost, ++result_.ghosts, ++result_.revisits;
-  me.closures = network_.remove_links_from(first, [&](const Link& l) { return is_ghost_link(l); });
+  me.closures = std::move(closures);
+  ++result_.followed;
   return true;
 }
 
@@ -238,18 +316,34 @@ int Builder::first_free(int k, const std::vector<Link>& closures) {
   const double spacing_m = std::max(lc.global_solve_spacing_m, lc.global_solve_spacing_per_frame_m * (k + 1));
   if (news && travel - last_global_solve_m_ >= spacing_m) {
     last_global_solve_m_ = travel;
+    ++result_.costs.whole_for_news;
     return 0;
   }
   return std::max(0, k + 1 - lc.local_solve_frames);
 }
 
-bool Builder::saturated(const std::vector<Link>& closures, bool near_gps) const {
-  if (near_gps || closures.empty()) return false;
-  for (const auto& l : closures) {
-    const Place& p = places_[static_cast<std::size_t>(l.from)];
-    if (p.visits < config_.budget.visits_per_frame || p.last_visit == visit_) return false;
+// A place is saturated when its map frame has had its share of visits, none of them
+// the current one (a pass that started visiting a place finishes its visit).
+bool Builder::saturated(int place, bool near_gps) const {
+  if (near_gps || place < 0) return false;
+  const Place& p = places_[static_cast<std::size_t>(place)];
+  return p.visits >= config_.budget.visits_per_frame && p.last_visit != visit_;
+}
+
+// A visitor at frame k refines every map frame about its place: the map frames within
+// the budget's radius of it and those its closures reached count a visit of this pass.
+void Builder::count_visit(int k, int place, const std::vector<Link>& closures) {
+  const FrameBudgetConfig& fb = config_.budget;
+  Pose2 pose = network_.pose(k);
+  pose_from_closures(network_, closures, &pose);
+  std::vector<int> visited =
+      grid_.near(pose, fb.radius_m, deg_to_rad(fb.heading_deg), network_.poses(), 16, k - config_.loops.min_index_gap);
+  visited.push_back(place);
+  for (const auto& l : closures) visited.push_back(l.from);
+  for (int m : visited) {
+    Place& p = places_[static_cast<std::size_t>(m)];
+    if (p.last_visit != visit_) ++p.visits, p.last_visit = visit_;
   }
-  return true;
 }
 
 bool Builder::in_gps_window(double t_s, const std::vector<GpsWindow>& windows) const {
@@ -265,19 +359,21 @@ bool Builder::in_gps_window(double t_s, const std::vector<GpsWindow>& windows) c
 void Builder::place_frame(int k, const std::vector<Link>& closures, bool near_gps, std::size_t step_first) {
   Place& me = places_[static_cast<std::size_t>(k)];
   // A frame of an earlier map (--update) stays a map frame: the map keeps what it had.
-  if (prior_at(k) || !is_revisit(closures, config_.budget)) {
+  const bool on_map = role(k - 1) != Role::kMapFrame && network_.frame(k - 1).drive == network_.frame(k).drive;
+  const int place =
+      prior_at(k) ? -1
+                  : revisited_place(network_, grid_, k, closures, on_map, k - config_.loops.min_index_gap, config_.budget);
+  if (place < 0) {
     me.role = Role::kMapFrame, map_frames_.push_back(k);
+    grid_.add(k, network_.pose(k));
   } else {
     // Consecutive revisits are one visit: a place counts passes, not frames.
     if (role(k - 1) != Role::kVisitor) ++visit_;
-    const bool ghost = saturated(closures, near_gps);
+    const bool ghost = saturated(place, near_gps);
     me.role = ghost ? Role::kGhost : Role::kVisitor;
     ++result_.revisits;
     if (ghost) ++result_.ghosts;
-    for (const auto& l : closures) {
-      Place& p = places_[static_cast<std::size_t>(l.from)];
-      if (!ghost && p.last_visit != visit_) ++p.visits, p.last_visit = visit_;
-    }
+    if (!ghost) count_visit(k, place, closures);
   }
   if (me.role != Role::kGhost && role(k - 1) == Role::kGhost) promote(k - 1);
   const std::vector<Link> removed = network_.remove_links_from(step_first, [&](const Link& l) { return is_ghost_link(l); });
@@ -297,7 +393,62 @@ void Builder::promote(int g) {
   --result_.ghosts;
 }
 
+// The solve of the last frames [first_free, node_limit) with the rest held: only those
+// frames and the held frames linked to them enter the graph, so that its cost does not
+// grow with the network (the same answer as the whole graph with the rest fixed, as long
+// as no GPS fix falls on the free frames: solve() checks).
+optimization::OptimizationResult Builder::solve_local(int node_limit, int first_free) {
+  std::vector<int> slot(static_cast<std::size_t>(node_limit), -1);
+  std::vector<int> node_of;  // graph node -> frame
+  optimization::PoseGraph graph;
+  auto use = [&](int k) {
+    int& s = slot[static_cast<std::size_t>(k)];
+    if (s < 0) s = graph.add_node(network_.pose(k)), node_of.push_back(k);
+    return s;
+  };
+  for (int k = first_free; k < node_limit; ++k)
+    if (role(k) != Role::kGhost) use(k);
+  for (const auto& p : priors_)
+    if (p.frame >= first_free && p.frame < node_limit) graph.add_prior(use(p.frame), p.pose, p.covariance);
+  for (const auto& l : network_.links()) {
+    if (l.from >= node_limit || l.to >= node_limit || (l.from < first_free && l.to < first_free)) continue;
+    const bool registration = l.kind != NetworkEdge::Kind::kOdometry;
+    const double scale = registration ? registration_scale_ : odometry_scale_;
+    const int a = use(l.from), b = use(l.to);
+    graph.add_relative(a, b, l.measurement, scale * l.covariance,
+                       registration ? optimization::RobustKernel::cauchy(config_.robust_scale)
+                                    : optimization::RobustKernel::none());
+  }
+  optimization::OptimizerConfig oc = config_.optimizer;
+  for (std::size_t n = 0; n < node_of.size(); ++n)
+    if (node_of[n] < first_free || role(node_of[n]) == Role::kGhost) oc.fixed_nodes.push_back(static_cast<int>(n));
+  oc.compute_covariances = false;
+  oc.max_rounds = std::min(oc.max_rounds, 3);
+  optimization::OptimizationResult r = optimization::optimize(graph, oc);
+  if (r.ok())
+    for (std::size_t n = 0; n < node_of.size(); ++n) network_.pose(node_of[n]) = r.poses[n];
+  return r;
+}
+
+bool Builder::gps_between(int first, int last) const {
+  const double margin_s = config_.gps.max_time_to_frame_s;
+  const double t0 = network_.frame(first).timestamp_s - margin_s, t1 = network_.frame(last).timestamp_s + margin_s;
+  for (const auto& g : gps_)
+    if (g.timestamp_s >= t0 && g.timestamp_s <= t1) return true;
+  return false;
+}
+
 optimization::OptimizationResult Builder::solve(int node_limit, Solve mode, int first_free) {
+  const double c0 = cpu_s();
+  if (mode == Solve::kIncremental && first_free > 0 && !gps_between(first_free, node_limit - 1)) {
+    const auto t0 = Clock::now();
+    optimization::OptimizationResult r = solve_local(node_limit, first_free);
+    result_.local_solve_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    if (r.ok()) grid_.rebuild(map_frames_, network_.poses());
+    ++result_.local_solves;
+    result_.costs.local_solves_s += cpu_s() - c0;
+    return r;
+  }
   const bool final = mode == Solve::kFinal;
   const bool robust = mode != Solve::kFinal;
   optimization::PoseGraph graph;
@@ -332,9 +483,12 @@ optimization::OptimizationResult Builder::solve(int node_limit, Solve mode, int 
   optimization::OptimizationResult r = optimization::optimize(graph, oc);
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   if (mode == Solve::kIncremental) (first_free > 0 ? result_.local_solve_s : result_.incremental_solve_s) += seconds;
-  if (r.ok())
+  if (r.ok()) {
     for (int k = 0; k < node_limit; ++k) network_.pose(k) = r.poses[static_cast<std::size_t>(k)];
+    if (!final) grid_.rebuild(map_frames_, network_.poses());  // the map frames moved
+  }
   if (mode == Solve::kIncremental) ++(first_free > 0 ? result_.local_solves : result_.incremental_solves);
+  if (mode == Solve::kIncremental) (first_free > 0 ? result_.costs.local_solves_s : result_.costs.global_solves_s) += cpu_s() - c0;
   return r;
 }
 

@@ -64,6 +64,22 @@ struct StageTime {
   double seconds = 0.0;
 };
 
+/// Where the registration stage's time went (process CPU time, s: it does not grow when
+/// other programs share the core), and how many frames took each path.
+struct RegistrationCosts {
+  double front_end_s = 0.0;     ///< sequential registration (local map, predecessors, long links)
+  double loop_closing_s = 0.0;  ///< loop candidates, correlative searches, loop ICP
+  double following_s = 0.0;     ///< ghosts following the drive on the map, failed attempts included
+  double global_solves_s = 0.0;  ///< whole-network solves while closing loops
+  double local_solves_s = 0.0;   ///< solves of the last frames only
+  std::size_t full_steps = 0;      ///< frames through the front end and the loop closer
+  std::size_t follow_attempts = 0;  ///< frames after a ghost that tried to follow on the map
+  std::size_t whole_for_news = 0;   ///< whole-network solves: a closure onto a place never revisited,
+  std::size_t whole_for_large = 0;  ///< a confirmed large correction,
+  std::size_t whole_for_gps = 0;    ///< a new GPS window
+  std::size_t large_made_local = 0;  ///< large corrections of the drive's own drift, solved locally
+};
+
 struct MappingResult {
   bool ok = false;
   std::string message;              ///< why not ok
@@ -75,6 +91,7 @@ struct MappingResult {
   std::vector<std::size_t> map_frames;
   std::size_t revisits = 0;  ///< frames that only revisited a map frame's place ...
   std::size_t ghosts = 0;    ///< ... of which these left no link in the network
+  std::size_t followed = 0;  ///< ghosts placed by following the drive on the map alone
   std::vector<Pose2> initial_poses;  ///< dead reckoning in the map frame
   std::vector<Pose2> poses;          ///< optimised
   std::vector<Eigen::Matrix3d> covariances;
@@ -97,6 +114,7 @@ struct MappingResult {
   optimization::OptimizationResult final_solve;  ///< rounds, chi2, status
   std::vector<NetworkEdge> edges;
   std::vector<StageTime> times;
+  RegistrationCosts costs;
   std::vector<GpsAlignment> drive_alignments;  ///< per drive, of its first GPS window
   DriveParts drive_parts;  ///< several drives: which the registration links join
 };
