@@ -252,6 +252,10 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
   p.add(k + "budget.heading_deg", &b.heading_deg, {0.0, 180.0}, "deg", "... and this close in heading is a revisit");
   p.add(k + "budget.visits_per_frame", &b.visits_per_frame, {0, 1000000}, "passes",
         "revisits of map frames that had this many already leave no link in the network");
+  p.add(k + "budget.pass_gap_m", &b.pass_gap_m, {0.0, 1e9}, "m",
+        "frames visiting a place with less travel than this between them are one pass");
+  p.add(k + "budget.gps_lead_m", &b.gps_lead_m, {0.0, 1e9}, "m",
+        "no ghosts within this odometry path before a GPS window (the chain carries its correction onto the map)");
   p.add(k + "budget.by_place", &b.by_place,
         "revisit by the nearest map frame to where the closures place a frame (place grid), not only by the closure's own");
   p.add(k + "budget.follow_frames", &b.follow_frames, {0, 100}, "frames",

@@ -17,11 +17,16 @@ struct FrameBudgetConfig {
   bool enabled = true;
   double radius_m = 2.5;      ///< a closure this close to a map frame ...
   double heading_deg = 30.0;  ///< ... and this close in heading makes the new frame a revisit
-  /// Revisits whose map frames have had this many visits (runs of revisiting frames)
+  /// Revisits whose map frames have had this many visits (passes of visitors, pass_gap_m)
   /// already are ghosts: they
   /// follow the drive on the map but leave no link in the network, so the network stops
   /// growing over a place driven again and again (never inside a GPS window).
   int visits_per_frame = 2;
+  /// Frames that visit a place with less than this travel between them are one pass.
+  double pass_gap_m = 30.0;
+  /// No ghosts within this odometry path before a GPS window: the chain of frames carries
+  /// the window's correction back onto the map (0: only inside the window's time margin).
+  double gps_lead_m = 300.0;
   /// The revisit test by place (place_grid.hpp): a frame whose closures place it within
   /// radius_m and heading_deg of any map frame revisits that map frame's place, not only
   /// when a closure happened to reach that very map frame (a later pass on another

@@ -90,19 +90,25 @@ class Builder {
   struct Place {
     Role role = Role::kMapFrame;
     int visits = 0;              // passes of visitor frames that closed onto this map frame
-    int last_visit = -1;
+    double last_visit_m = -1e18;  // travel at its last visitor
+    int passes = 0;              // passes of visitor frames about this map frame (the budget)
+    double last_pass_m = -1e18;
     std::vector<Link> closures;  // a ghost's closures, for when it rejoins the network
   };
   std::vector<Place> places_;
-  int visit_ = 0;  // runs of consecutive revisits so far
+  // A pass over a place: the frames that visit it with less than pass_gap_m of travel
+  // between them (consecutive laps are distinct passes, whether or not map frames came between).
+  bool same_pass(double last_m, int k) const { return network_.travel(k) - last_m < config_.budget.pass_gap_m; }
   Role role(int k) const { return places_[static_cast<std::size_t>(k)].role; }
   bool in_gps_window(double t_s, const std::vector<GpsWindow>& windows) const;
+  std::vector<bool> leads_into_gps(const std::vector<GpsWindow>& windows) const;
+  std::vector<bool> leads_;  // per frame: within gps_lead_m before a GPS window
   void place_frame(int k, const std::vector<Link>& closures, bool near_gps, std::size_t step_first);
   void promote(int g);
   LoopCloser::Correction close_loops(int k, bool snap, std::vector<Link>* closures);
   bool register_frame(int k, bool near_gps);
   bool follow_on_map(int k, bool near_gps, bool* resolve);
-  bool saturated(int place, bool near_gps) const;
+  bool saturated(int place, bool near_gps, int k) const;
   void count_visit(int k, int place, const std::vector<Link>& closures);
   PlaceGrid grid_;  // the map frames by place
   int first_free(int k, const std::vector<Link>& closures);
@@ -165,13 +171,14 @@ void Builder::build_network() {
   const int n = network_.size();
   const auto windows = split_windows(gps_, config_.gps.window_gap_s);
   const int lag = release_lag(config_.sequential);
+  leads_ = leads_into_gps(windows);
   places_.assign(static_cast<std::size_t>(std::max(n, 1)), Place{});
   places_.front().role = Role::kMapFrame;
   map_frames_.assign(1, 0);
   grid_.rebuild(map_frames_, network_.poses());
   for (int k = 1; k < n; ++k) {
     report("registration", static_cast<std::size_t>(k), static_cast<std::size_t>(n));
-    const bool near_gps = in_gps_window(network_.frame(k).timestamp_s, windows);
+    const bool near_gps = in_gps_window(network_.frame(k).timestamp_s, windows) || leads_[static_cast<std::size_t>(k)];
     bool resolve = false;
     const bool same_drive = network_.frame(k).drive == network_.frame(k - 1).drive;
     bool followed = false;
@@ -290,7 +297,7 @@ bool Builder::follow_on_map(int k, bool near_gps, bool* resolve) {
   std::vector<Link> closures = network_.remove_links_from(first, [](const Link&) { return true; });
   const int place = revisited_place(network_, grid_, k, closures, false, k - config_.loops.min_index_gap, fb);
   Pose2 snapped;
-  if (place < 0 || !saturated(place, near_gps) || !pose_from_closures(network_, closures, &snapped)) {
+  if (place < 0 || !saturated(place, near_gps, k) || !pose_from_closures(network_, closures, &snapped)) {
     *resolve = false;
     return false;  // the full step runs from the same prediction
   }
@@ -322,12 +329,14 @@ int Builder::first_free(int k, const std::vector<Link>& closures) {
   return std::max(0, k + 1 - lc.local_solve_frames);
 }
 
-// A place is saturated when its map frame has had its share of visits, none of them
-// the current one (a pass that started visiting a place finishes its visit).
-bool Builder::saturated(int place, bool near_gps) const {
+// A place is saturated when its map frame has had its share of passes of visitors: the
+// last pass of its share finishes its visit, a pass beyond it (a visitor near a GPS
+// window, one that failed to follow) starts no visit of its own.
+bool Builder::saturated(int place, bool near_gps, int k) const {
   if (near_gps || place < 0) return false;
   const Place& p = places_[static_cast<std::size_t>(place)];
-  return p.visits >= config_.budget.visits_per_frame && p.last_visit != visit_;
+  const int share = config_.budget.visits_per_frame;
+  return p.passes > share || (p.passes == share && !same_pass(p.last_pass_m, k));
 }
 
 // A visitor at frame k refines every map frame about its place: the map frames within
@@ -336,14 +345,49 @@ void Builder::count_visit(int k, int place, const std::vector<Link>& closures) {
   const FrameBudgetConfig& fb = config_.budget;
   Pose2 pose = network_.pose(k);
   pose_from_closures(network_, closures, &pose);
-  std::vector<int> visited =
-      grid_.near(pose, fb.radius_m, deg_to_rad(fb.heading_deg), network_.poses(), 16, k - config_.loops.min_index_gap);
-  visited.push_back(place);
+  std::vector<int> visited{place};
   for (const auto& l : closures) visited.push_back(l.from);
   for (int m : visited) {
     Place& p = places_[static_cast<std::size_t>(m)];
-    if (p.last_visit != visit_) ++p.visits, p.last_visit = visit_;
+    if (!same_pass(p.last_visit_m, k)) ++p.visits;
+    p.last_visit_m = network_.travel(k);
   }
+  // The pass covers the map frames about it too (they need not be any frame's nearest).
+  visited = grid_.near(pose, fb.radius_m, deg_to_rad(fb.heading_deg), network_.poses(), 16,
+                       k - config_.loops.min_index_gap);
+  visited.push_back(place);
+  for (int m : visited) {
+    Place& p = places_[static_cast<std::size_t>(m)];
+    if (!same_pass(p.last_pass_m, k)) ++p.passes;
+    p.last_pass_m = network_.travel(k);
+  }
+}
+
+// The frames within budget.gps_lead_m of odometry path before a GPS window of their drive:
+// no ghosts there, so that the chain of frames carries the window's correction back onto
+// the map (a window reached through ghosts holds only the place it is in).
+std::vector<bool> Builder::leads_into_gps(const std::vector<GpsWindow>& windows) const {
+  const int n = network_.size();
+  std::vector<bool> lead(static_cast<std::size_t>(n), false);
+  const double lead_m = config_.budget.gps_lead_m;
+  if (lead_m <= 0.0 || n == 0) return lead;
+  std::vector<double> path(static_cast<std::size_t>(n), 0.0);  // odometry path length per drive
+  for (int k = 1; k < n; ++k) {
+    const KeyFrame &a = network_.frame(k - 1), &b = network_.frame(k);
+    path[static_cast<std::size_t>(k)] = path[static_cast<std::size_t>(k - 1)] +
+                                        (a.drive == b.drive ? (b.odometry.translation() - a.odometry.translation()).norm() : 0.0);
+  }
+  for (const auto& w : windows) {
+    const double t0 = gps_[w.begin].timestamp_s;
+    int first = 0;  // the first frame of the window
+    while (first < n && network_.frame(first).timestamp_s < t0) ++first;
+    if (first >= n) continue;
+    for (int k = first - 1; k >= 0 && network_.frame(k).drive == network_.frame(first).drive; --k) {
+      if (path[static_cast<std::size_t>(first)] - path[static_cast<std::size_t>(k)] > lead_m) break;
+      lead[static_cast<std::size_t>(k)] = true;
+    }
+  }
+  return lead;
 }
 
 bool Builder::in_gps_window(double t_s, const std::vector<GpsWindow>& windows) const {
@@ -367,13 +411,12 @@ void Builder::place_frame(int k, const std::vector<Link>& closures, bool near_gp
     me.role = Role::kMapFrame, map_frames_.push_back(k);
     grid_.add(k, network_.pose(k));
   } else {
-    // Consecutive revisits are one visit: a place counts passes, not frames.
-    if (role(k - 1) != Role::kVisitor) ++visit_;
-    const bool ghost = saturated(place, near_gps);
+    // A ghost needs closures: they are what ties it, and the frames after it, to the map.
+    const bool ghost = !closures.empty() && saturated(place, near_gps, k);
     me.role = ghost ? Role::kGhost : Role::kVisitor;
     ++result_.revisits;
     if (ghost) ++result_.ghosts;
-    if (!ghost) count_visit(k, place, closures);
+    if (!ghost && !closures.empty()) count_visit(k, place, closures);  // no closure: it refines nothing
   }
   if (me.role != Role::kGhost && role(k - 1) == Role::kGhost) promote(k - 1);
   const std::vector<Link> removed = network_.remove_links_from(step_first, [&](const Link& l) { return is_ghost_link(l); });

@@ -46,5 +46,33 @@ TEST(FrameBudget, TheFrameTakesThePoseOfItsMostCertainClosure) {
   EXPECT_FALSE(pose_from_closures(network, {}, &p));
 }
 
+// A later pass on another lateral line: its closure reaches map frame 0, but the place
+// it revisits is the map frame nearest where the closure puts it (frame 1).
+TEST(FrameBudget, TheRevisitedPlaceIsTheNearestMapFrameToWhereTheClosuresPutTheFrame) {
+  std::vector<KeyFrame> frames(12);
+  Network network(frames);
+  network.pose(0) = Pose2(0.0, 0.0, 0.0);
+  network.pose(1) = Pose2(3.0, 0.0, 0.0);
+  network.pose(11) = Pose2(50.0, 50.0, 0.0);  // dead reckoning far off
+  PlaceGrid grid(2.5);
+  grid.rebuild({0, 1}, network.poses());
+  FrameBudgetConfig c;
+  c.radius_m = 2.5, c.heading_deg = 30.0;
+  const Link far = closure(0, 11, Pose2(3.2, 1.8, 0.1), 0.1);  // 3.7 m from frame 0, 1.8 m from frame 1
+  EXPECT_FALSE(is_revisit({far}, c));
+  EXPECT_EQ(revisited_place(network, grid, 11, {far}, false, 1, c), 1);
+  EXPECT_EQ(revisited_place(network, grid, 11, {far}, false, 0, c), -1);  // frame 1 is no earlier pass
+  c.by_place = false;
+  EXPECT_EQ(revisited_place(network, grid, 11, {far}, false, 1, c), -1);
+  EXPECT_EQ(revisited_place(network, grid, 11, {closure(0, 11, Pose2(1.0, 0.5, 0.0), 0.1)}, false, 1, c), 0);
+  c.by_place = true;
+  // Without closures only a frame whose predecessor hangs on the map revisits, by its estimate.
+  network.pose(11) = Pose2(2.5, -1.0, 0.0);
+  EXPECT_EQ(revisited_place(network, grid, 11, {}, false, 1, c), -1);
+  EXPECT_EQ(revisited_place(network, grid, 11, {}, true, 1, c), 1);
+  c.enabled = false;
+  EXPECT_EQ(revisited_place(network, grid, 11, {far}, true, 1, c), -1);
+}
+
 }  // namespace
 }  // namespace umbra::mapping

@@ -20,10 +20,10 @@ struct SyntheticDrive {
   std::vector<Pose2> truth;
 };
 
-SyntheticDrive make_drive(bool with_gps) {
+SyntheticDrive make_drive_along(std::vector<Pose2> truth, bool with_gps) {
   const World world = umbra::testing::city_block_world();
   SyntheticDrive d;
-  d.truth = umbra::testing::two_laps_around_the_block();
+  d.truth = std::move(truth);
   std::mt19937 rng(17);
   std::normal_distribution<double> n(0.0, 1.0);
   umbra::testing::LaserSpec laser;
@@ -50,6 +50,29 @@ SyntheticDrive make_drive(bool with_gps) {
     }
   }
   return d;
+}
+
+SyntheticDrive make_drive(bool with_gps) { return make_drive_along(umbra::testing::two_laps_around_the_block(), with_gps); }
+
+// Laps around the block of city_block_world(), each on its own lateral line: lap L drives
+// the rectangle (10,10)-(70,40) moved inwards by offsets_m[L], a pose every 1 m, turning
+// on the spot at the corners like two_laps_around_the_block().
+std::vector<Pose2> laps_on_lines(const std::vector<double>& offsets_m) {
+  std::vector<Pose2> out;
+  double heading = 0.0;
+  for (double o : offsets_m) {
+    const std::vector<Eigen::Vector2d> corners = {{10 + o, 10 + o}, {70 - o, 10 + o}, {70 - o, 40 - o}, {10 + o, 40 - o}};
+    for (std::size_t c = 0; c < 4; ++c) {
+      const Eigen::Vector2d a = corners[c], b = corners[(c + 1) % 4];
+      const int steps = static_cast<int>(std::round((b - a).norm()));
+      for (int s = 0; s < steps; ++s) {
+        const Eigen::Vector2d p = a + (b - a) * s / steps;
+        out.emplace_back(p.x(), p.y(), heading);
+      }
+      for (int t = 0; t < 3; ++t) out.emplace_back(b.x(), b.y(), heading = wrap_angle(heading + kPi / 6));
+    }
+  }
+  return out;
 }
 
 // The true poses of the frames that became map frames.
@@ -115,6 +138,28 @@ TEST(MapBuilder, TheSecondLapRefinesTheFirstInsteadOfDoublingIt) {
     EXPECT_LT(static_cast<std::size_t>(e.to), budget.map_frames.size());
     EXPECT_LT(static_cast<std::size_t>(e.from), budget.map_frames.size());
   }
+}
+
+// Four laps, each on another lateral line (up to 1.2 m apart, as a driver keeps to a lane
+// but not to a line): the map grows with the area, not with the laps. Later laps revisit
+// the first one's places (the map frame nearest where their closures put them, not only
+// the map frame a closure reached), two passes refine it, the last ones are ghosts that
+// follow the drive on the map alone, and the ghosts cost the map nothing.
+TEST(MapBuilder, LapsOnOtherLinesRevisitTheFirstLapsPlaces) {
+  const SyntheticDrive d = make_drive_along(laps_on_lines({0.0, 1.2, -1.2, 0.8}), true);
+  const std::size_t lap = d.frames.size() / 4;
+  const MappingResult r = build_map(d.frames, d.gps, MappingConfig{});
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_LE(r.map_frames.size(), lap + lap / 10);  // about one lap of map frames
+  EXPECT_EQ(r.map_frames.size() + r.revisits, d.frames.size());
+  EXPECT_GT(r.ghosts, lap / 2);    // lap 4, mostly
+  EXPECT_GT(r.followed, lap / 3);  // most of them placed like the localizer does
+  EXPECT_LT(r.costs.full_steps, d.frames.size() - lap / 3);
+  // GPS only at the entry and the exit, four laps apart: the middle of the lap is
+  // held by the laps' closures alone (0.08 m with no ghosts at all, 0.08 m with them).
+  EXPECT_GT(rmse(r.initial_poses, truth_of_map_frames(d, r)), 2.0);
+  EXPECT_LT(rmse(r.poses, truth_of_map_frames(d, r)), 0.10);
+  for (const auto& e : r.edges) EXPECT_LT(static_cast<std::size_t>(std::max(e.from, e.to)), r.map_frames.size());
 }
 
 TEST(MapBuilder, TooFewFramesIsAnErrorNotACrash) {
