@@ -262,11 +262,11 @@ network:
     # ... and this close in heading is a revisit [deg] ([0.0, 180.0])
     heading_deg: 30.0
     # revisits of map frames that had this many already leave no link in the network [passes] ([0.0, 1e+06])
-    visits_per_frame: 2
+    visits_per_frame: 1
     # frames visiting a place with less travel than this between them are one pass [m] ([0.0, 1e+09])
     pass_gap_m: 30.0
     # no ghosts within this odometry path before a GPS window (the chain carries its correction onto the map) [m] ([0.0, 1e+09])
-    gps_lead_m: 300.0
+    gps_lead_m: 2000.0
     # revisit by the nearest map frame to where the closures place a frame (place grid), not only by the closure's own (true | false)
     by_place: true
     # after a ghost: ICP against this many nearest map frames, like the localizer ... [frames] ([0.0, 100.0])

@@ -21,12 +21,13 @@ struct FrameBudgetConfig {
   /// already are ghosts: they
   /// follow the drive on the map but leave no link in the network, so the network stops
   /// growing over a place driven again and again (never inside a GPS window).
-  int visits_per_frame = 2;
+  int visits_per_frame = 1;
   /// Frames that visit a place with less than this travel between them are one pass.
   double pass_gap_m = 30.0;
   /// No ghosts within this odometry path before a GPS window: the chain of frames carries
   /// the window's correction back onto the map (0: only inside the window's time margin).
-  double gps_lead_m = 300.0;
+  /// City loop, 10.15 laps of 1.7 km: 300 m 0.52 m RMSE, 1000 m 0.47 m, 2000 m 0.40 m.
+  double gps_lead_m = 2000.0;
   /// The revisit test by place (place_grid.hpp): a frame whose closures place it within
   /// radius_m and heading_deg of any map frame revisits that map frame's place, not only
   /// when a closure happened to reach that very map frame (a later pass on another

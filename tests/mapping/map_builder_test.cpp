@@ -143,23 +143,38 @@ TEST(MapBuilder, TheSecondLapRefinesTheFirstInsteadOfDoublingIt) {
 // Four laps, each on another lateral line (up to 1.2 m apart, as a driver keeps to a lane
 // but not to a line): the map grows with the area, not with the laps. Later laps revisit
 // the first one's places (the map frame nearest where their closures put them, not only
-// the map frame a closure reached), two passes refine it, the last ones are ghosts that
+// the map frame a closure reached), a pass refines it, the later ones are ghosts that
 // follow the drive on the map alone, and the ghosts cost the map nothing.
 TEST(MapBuilder, LapsOnOtherLinesRevisitTheFirstLapsPlaces) {
   const SyntheticDrive d = make_drive_along(laps_on_lines({0.0, 1.2, -1.2, 0.8}), true);
   const std::size_t lap = d.frames.size() / 4;
-  const MappingResult r = build_map(d.frames, d.gps, MappingConfig{});
+  MappingConfig config;
+  config.budget.gps_lead_m = 50.0;  // the drive is shorter than the default: ghosts up to 50 m before the exit
+  const MappingResult r = build_map(d.frames, d.gps, config);
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_LE(r.map_frames.size(), lap + lap / 10);  // about one lap of map frames
   EXPECT_EQ(r.map_frames.size() + r.revisits, d.frames.size());
-  EXPECT_GT(r.ghosts, lap / 2);    // lap 4, mostly
-  EXPECT_GT(r.followed, lap / 3);  // most of them placed like the localizer does
-  EXPECT_LT(r.costs.full_steps, d.frames.size() - lap / 3);
+  EXPECT_GT(r.ghosts, lap);        // laps 3 and 4, mostly
+  EXPECT_GT(r.followed, lap / 2);  // most of them placed like the localizer does
+  EXPECT_LT(r.costs.full_steps, d.frames.size() - lap / 2);
   // GPS only at the entry and the exit, four laps apart: the middle of the lap is
   // held by the laps' closures alone (0.08 m with no ghosts at all, 0.08 m with them).
   EXPECT_GT(rmse(r.initial_poses, truth_of_map_frames(d, r)), 2.0);
   EXPECT_LT(rmse(r.poses, truth_of_map_frames(d, r)), 0.10);
   for (const auto& e : r.edges) EXPECT_LT(static_cast<std::size_t>(std::max(e.from, e.to)), r.map_frames.size());
+}
+
+// Within budget.gps_lead_m before a GPS window no frame is a ghost: the chain into the
+// exit window carries its correction onto the map (the whole 768 m drive here).
+TEST(MapBuilder, NoGhostsOnTheWayIntoAGpsWindow) {
+  const SyntheticDrive d = make_drive_along(laps_on_lines({0.0, 1.2, -1.2, 0.8}), true);
+  MappingConfig config;
+  config.budget.gps_lead_m = 1000.0;
+  const MappingResult r = build_map(d.frames, d.gps, config);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.ghosts, 0u);
+  EXPECT_GT(r.revisits, d.frames.size() / 2);  // the later laps still only revisit
+  EXPECT_LT(rmse(r.poses, truth_of_map_frames(d, r)), 0.10);
 }
 
 TEST(MapBuilder, TooFewFramesIsAnErrorNotACrash) {
