@@ -257,11 +257,11 @@ network:
   budget:
     # a frame that only revisits a map frame's place is no map frame itself (true | false)
     enabled: true
-    # a loop closure this close to a map frame ... [m] ([0.0, 100.0])
+    # a frame its loop closures place this close to a map frame of an earlier pass ... [m] ([0.0, 100.0])
     radius_m: 2.5
     # ... and this close in heading is a revisit [deg] ([0.0, 180.0])
     heading_deg: 30.0
-    # revisits of map frames that had this many already leave no link in the network [passes] ([0.0, 1e+06])
+    # revisits of places that had this many passes of visitors already leave no link in the network [passes] ([0.0, 1e+06])
     visits_per_frame: 1
     # frames visiting a place with less travel than this between them are one pass [m] ([0.0, 1e+09])
     pass_gap_m: 30.0

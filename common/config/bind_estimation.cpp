@@ -248,10 +248,11 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
   p.add(k + "loops.group_tolerance_deg", &l.group_tolerance_deg, {0.0, 180.0}, "deg", "... and this");
   auto& b = c.budget;
   p.add(k + "budget.enabled", &b.enabled, "a frame that only revisits a map frame's place is no map frame itself");
-  p.add(k + "budget.radius_m", &b.radius_m, {0.0, 100.0}, "m", "a loop closure this close to a map frame ...");
+  p.add(k + "budget.radius_m", &b.radius_m, {0.0, 100.0}, "m",
+        "a frame its loop closures place this close to a map frame of an earlier pass ...");
   p.add(k + "budget.heading_deg", &b.heading_deg, {0.0, 180.0}, "deg", "... and this close in heading is a revisit");
   p.add(k + "budget.visits_per_frame", &b.visits_per_frame, {0, 1000000}, "passes",
-        "revisits of map frames that had this many already leave no link in the network");
+        "revisits of places that had this many passes of visitors already leave no link in the network");
   p.add(k + "budget.pass_gap_m", &b.pass_gap_m, {0.0, 1e9}, "m",
         "frames visiting a place with less travel than this between them are one pass");
   p.add(k + "budget.gps_lead_m", &b.gps_lead_m, {0.0, 1e9}, "m",
