@@ -223,6 +223,8 @@ network:
     global_solve_spacing_m: 25.0
     # ... or once per this travel per frame in the network (constant solve cost per metre) [m/frame] ([0.0, 1e+06])
     global_solve_spacing_per_frame_m: 0.02
+    # a large correction onto places revisited before solves the drive's frames since it last closed, not the whole network (true | false)
+    local_large_corrections: true
     # a frame with a small closure takes the pose the closure gives it (true | false)
     snap_to_closures: false
     # above this prediction sigma a correlative search seeds the loop match [m] ([0.0, 1000.0])
@@ -257,12 +259,28 @@ network:
   budget:
     # a frame that only revisits a map frame's place is no map frame itself (true | false)
     enabled: true
-    # a loop closure this close to a map frame ... [m] ([0.0, 100.0])
+    # a frame its loop closures place this close to a map frame of an earlier pass ... [m] ([0.0, 100.0])
     radius_m: 2.5
     # ... and this close in heading is a revisit [deg] ([0.0, 180.0])
     heading_deg: 30.0
-    # revisits of map frames that had this many already leave no link in the network [passes] ([0.0, 1e+06])
-    visits_per_frame: 2
+    # revisits of places that had this many passes of visitors already leave no link in the network [passes] ([0.0, 1e+06])
+    visits_per_frame: 1
+    # frames visiting a place with less travel than this between them are one pass [m] ([0.0, 1e+09])
+    pass_gap_m: 30.0
+    # no ghosts within this odometry path before a GPS window (the chain carries its correction onto the map) [m] ([0.0, 1e+09])
+    gps_lead_m: 2000.0
+    # revisit by the nearest map frame to where the closures place a frame (place grid), not only by the closure's own (true | false)
+    by_place: true
+    # after a ghost: ICP against this many nearest map frames, like the localizer ... [frames] ([0.0, 100.0])
+    follow_frames: 2
+    # ... within this distance ... [m] ([0.0, 100.0])
+    follow_radius_m: 6.0
+    # ... and heading of the prediction ... [deg] ([0.0, 180.0])
+    follow_heading_deg: 45.0
+    # ... with this prediction sigma ... [m] ([0.001, 100.0])
+    follow_sigma_translation_m: 0.2
+    # ... and this one in heading [deg] ([0.001, 180.0])
+    follow_sigma_rotation_deg: 1.5
   dense:
     # register every remaining overlapping pair before the final solve (true | false)
     enabled: true

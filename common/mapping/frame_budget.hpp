@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mapping/network.hpp"
+#include "mapping/place_grid.hpp"
 
 namespace umbra::mapping {
 
@@ -16,16 +17,45 @@ struct FrameBudgetConfig {
   bool enabled = true;
   double radius_m = 2.5;      ///< a closure this close to a map frame ...
   double heading_deg = 30.0;  ///< ... and this close in heading makes the new frame a revisit
-  /// Revisits whose map frames have had this many visits (runs of revisiting frames)
+  /// Revisits whose map frames have had this many visits (passes of visitors, pass_gap_m)
   /// already are ghosts: they
   /// follow the drive on the map but leave no link in the network, so the network stops
   /// growing over a place driven again and again (never inside a GPS window).
-  int visits_per_frame = 2;
+  int visits_per_frame = 1;
+  /// Frames that visit a place with less than this travel between them are one pass.
+  double pass_gap_m = 30.0;
+  /// No ghosts within this odometry path before a GPS window: the chain of frames carries
+  /// the window's correction back onto the map (0: only inside the window's time margin).
+  /// City loop, 10.15 laps of 1.7 km: 300 m 0.52 m RMSE, 1000 m 0.47 m, 2000 m 0.40 m.
+  double gps_lead_m = 2000.0;
+  /// The revisit test by place (place_grid.hpp): a frame whose closures place it within
+  /// radius_m and heading_deg of any map frame revisits that map frame's place, not only
+  /// when a closure happened to reach that very map frame (a later pass on another
+  /// lateral line rarely closes onto its nearest map frame). Off: closures only.
+  bool by_place = true;
+  /// A ghost's successor follows the drive on the map like the localizer does: ICP
+  /// from the odometry's prediction against the nearest follow_frames map frames within
+  /// follow_radius_m and follow_heading_deg, with these prediction sigmas (no
+  /// correlative search, no candidate search over the map).
+  int follow_frames = 2;
+  double follow_radius_m = 6.0;
+  double follow_heading_deg = 45.0;
+  double follow_sigma_translation_m = 0.2;
+  double follow_sigma_rotation_deg = 1.5;
 };
 
 /// True when one of `closures` (links from a map frame to frame k) places frame k within
 /// the budget's radius and heading of that map frame.
 bool is_revisit(const std::vector<Link>& closures, const FrameBudgetConfig& config);
+
+/// The map frame whose place frame k revisits, -1 when none: the map frame of an earlier
+/// pass (index <= last_frame) in `grid` nearest the pose the closures give
+/// (pose_from_closures) within radius_m and heading_deg (by_place), else the map frame of
+/// a closure is_revisit() accepts. A frame without closures revisits the map frame
+/// nearest its estimate only when its predecessor revisited (`on_map`: the estimate
+/// hangs on the map); otherwise the map did not place it and it revisits nothing.
+int revisited_place(const Network& network, const PlaceGrid& grid, int k, const std::vector<Link>& closures,
+                    bool on_map, int last_frame, const FrameBudgetConfig& config);
 
 /// The pose of frame k the closures imply: through the closure with the smallest
 /// covariance (trace) from its map frame's current estimate. False when there is none.
