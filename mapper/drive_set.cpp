@@ -86,7 +86,7 @@ std::vector<mapping::GpsResidual> drive_gps_residuals(const DriveSet& set, const
                                                       const mapping::GpsAnchorConfig& config) {
   if (set.drives() <= 1) return mapping::gps_residuals(set.frames, poses, set.gps, config);
   // One timeline (as the map builder has it), frames without their scans.
-  const double gap_s = 10.0 * std::max(config.window_gap_s, config.max_time_to_frame_s) + 1000.0;
+  const double gap_s = mapping::timeline_gap_s(config);
   const mapping::DriveTimeline timeline = mapping::make_timeline(set.frames, set.gps, set.drives(), gap_s);
   std::vector<mapping::KeyFrame> light;
   light.reserve(set.frames.size());

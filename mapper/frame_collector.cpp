@@ -1,7 +1,7 @@
 #include "mapper/frame_collector.hpp"
 
-#include <chrono>
-#include <memory>
+#include <algorithm>
+#include <variant>
 
 #include "geo/local_frame.hpp"
 #include "io/error.hpp"
@@ -9,55 +9,100 @@
 #include "scan/preprocess.hpp"
 
 namespace umbra::mapper {
+namespace {
 
-CollectedDrive collect_frames(const std::string& log_path, const MapperConfig& config,
-                              const io::LogOptions& log_options) {
-  const auto start = std::chrono::steady_clock::now();
-  CollectedDrive out;
-  const std::unique_ptr<io::LogSource> log = io::open_log(log_path, log_options);
-  io::LogSource& reader = *log;
+pipeline::DriveStreamOptions stream_options(const MapperConfig& config) {
   pipeline::DriveStreamOptions so;
   so.sync = pipeline::DriveStreamOptions::Sync::kInterpolate;
   so.max_odometry_gap_s = config.max_odometry_gap_s;
-  pipeline::DriveStream stream(reader, so);
-  mapping::FrameSelector selector(config.frames);
-  std::unique_ptr<geo::LocalFrame> frame;
-  out.mounting = config.mounting.mounting();
+  return so;
+}
+
+}  // namespace
+
+DriveReader::DriveReader(const std::string& log_path, const MapperConfig& config, const io::LogOptions& log_options,
+                         bool preprocess)
+    : path_(log_path), config_(config), preprocess_(preprocess), log_(io::open_log(log_path, log_options)),
+      stream_(std::make_unique<pipeline::DriveStream>(*log_, stream_options(config))), selector_(config.frames),
+      start_(std::chrono::steady_clock::now()) {
+  drive_.mounting = config.mounting.mounting();
+}
+
+DriveReader::~DriveReader() = default;
+
+void DriveReader::on_fix(const GpsFix& fix, const Pose2& odometry) {
+  ++drive_.fixes;
+  if (!geo::accept_fix(fix, config_.gps_filter)) return;
+  ++drive_.fixes_accepted;
+  if (!frame_) {
+    drive_.origin = {fix.latitude_deg, fix.longitude_deg, fix.altitude_m};
+    drive_.has_origin = true;
+    frame_ = std::make_unique<geo::LocalFrame>(drive_.origin);
+  }
+  const Eigen::Vector3d enu = frame_->to_enu({fix.latitude_deg, fix.longitude_deg, fix.altitude_m});
+  drive_.gps.push_back({fix.timestamp_s, enu.head<2>(), geo::fix_covariance_en(fix, config_.gps_filter), odometry});
+}
+
+bool DriveReader::next_frame(mapping::KeyFrame* out) {
   pipeline::DriveEvent event;
-  while (stream.next(&event)) {
-    if (!out.mounting_from_log && reader.has_mounting()) {
-      out.mounting = reader.mounting();
-      out.mounting_from_log = true;
+  while (!finished_ && stream_->next(&event)) {
+    if (!drive_.mounting_from_log && log_->has_mounting()) {
+      drive_.mounting = log_->mounting();
+      drive_.mounting_from_log = true;
     }
+    double t = 0.0;
     if (auto* s = std::get_if<pipeline::SyncedScan>(&event)) {
-      ++out.scans;
-      const scan::PreprocessResult pre = scan::preprocess(s->scan, out.mounting, config.scan);
-      out.foliage_points += pre.points_foliage;
-      out.poor_fit_points += pre.points_poor_fit;
-      if (!selector.accept(s->odometry, pre.points.size())) continue;
-      out.preprocessed_points += pre.points.size();
-      out.frames.push_back({s->scan.timestamp_s, s->odometry, pre.points});
-      continue;
+      ++drive_.scans;
+      t = s->scan.timestamp_s;
+      drive_.first_s = any_time_ ? std::min(drive_.first_s, t) : t;
+      drive_.last_s = any_time_ ? std::max(drive_.last_s, t) : t;
+      any_time_ = true;
+      if (!preprocess_) continue;
+      const scan::PreprocessResult pre = scan::preprocess(s->scan, drive_.mounting, config_.scan);
+      drive_.foliage_points += pre.points_foliage;
+      drive_.poor_fit_points += pre.points_poor_fit;
+      if (!selector_.accept(s->odometry, pre.points.size())) continue;
+      drive_.preprocessed_points += pre.points.size();
+      ++drive_.frame_count;
+      *out = {s->scan.timestamp_s, s->odometry, pre.points, 0};
+      return true;
     }
     const auto& f = std::get<pipeline::SyncedFix>(event);
-    ++out.fixes;
-    if (!geo::accept_fix(f.fix, config.gps_filter)) continue;
-    ++out.fixes_accepted;
-    if (!frame) {
-      out.origin = {f.fix.latitude_deg, f.fix.longitude_deg, f.fix.altitude_m};
-      out.has_origin = true;
-      frame = std::make_unique<geo::LocalFrame>(out.origin);
-    }
-    const Eigen::Vector3d enu = frame->to_enu({f.fix.latitude_deg, f.fix.longitude_deg, f.fix.altitude_m});
-    out.gps.push_back({f.fix.timestamp_s, enu.head<2>(), geo::fix_covariance_en(f.fix, config.gps_filter), f.odometry});
+    on_fix(f.fix, f.odometry);
   }
-  out.log = reader.stats();
-  out.frame_count = out.frames.size();
-  out.scans_dropped_no_odometry = stream.stats().dropped_no_odometry;
-  out.used_laser_odometry = stream.stats().used_laser_odometry;
-  if (out.log.scans() == 0) throw ParseError(log_path, 0, "", "the log contains no laser scans (FLASER, ROBOTLASER1 or LaserScan)");
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return out;
+  finish();
+  return false;
+}
+
+void DriveReader::read_all() {
+  mapping::KeyFrame f;
+  while (next_frame(&f))
+    if (preprocess_) drive_.frames.push_back(std::move(f));
+}
+
+void DriveReader::finish() {
+  if (finished_) return;
+  finished_ = true;
+  drive_.log = log_->stats();
+  drive_.scans_dropped_no_odometry = stream_->stats().dropped_no_odometry;
+  drive_.used_laser_odometry = stream_->stats().used_laser_odometry;
+  drive_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  if (drive_.log.scans() == 0)
+    throw ParseError(path_, 0, "", "the log contains no laser scans (FLASER, ROBOTLASER1 or LaserScan)");
+}
+
+CollectedDrive collect_frames(const std::string& log_path, const MapperConfig& config,
+                              const io::LogOptions& log_options) {
+  DriveReader reader(log_path, config, log_options);
+  reader.read_all();
+  return std::move(reader.drive());
+}
+
+CollectedDrive collect_fixes(const std::string& log_path, const MapperConfig& config,
+                             const io::LogOptions& log_options) {
+  DriveReader reader(log_path, config, log_options, false);
+  reader.read_all();
+  return std::move(reader.drive());
 }
 
 }  // namespace umbra::mapper

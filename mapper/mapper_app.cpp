@@ -15,6 +15,7 @@
 #include "io/pose_file.hpp"
 #include "mapper/drive_set.hpp"
 #include "mapper/frame_collector.hpp"
+#include "mapper/log_feed.hpp"
 #include "mapper/map_assembly.hpp"
 #include "mapper/map_update.hpp"
 #include "mapper/mapper_config.hpp"
@@ -103,11 +104,23 @@ std::vector<mapping::GpsObservation> fixes_about(const DriveSet& drive, const Ge
   return out;
 }
 
-/// The drives of the map: an earlier map's (--update), then every --log in order.
-DriveSet read_drives(const Args& a, const MapperConfig& config) {
+io::LogOptions log_options_of(const Args& a) {
   io::LogOptions log_options;
   log_options.read.lenient = a.lenient;
   log_options.topics = a.topics;
+  return log_options;
+}
+
+/// The logs are streamed into the map builder (log_feed.hpp) unless one is standard
+/// input (read once, into memory) or the map comes from a given trajectory.
+bool streamed(const Args& a) {
+  return a.trajectory.empty() && std::none_of(a.logs.begin(), a.logs.end(), [](const std::string& l) { return l == "-"; });
+}
+
+/// The drives of the map: an earlier map's (--update), then every --log in order; when
+/// streamed, only the logs' fixes (their frames come as the map is built).
+DriveSet read_drives(const Args& a, const MapperConfig& config) {
+  const io::LogOptions log_options = log_options_of(a);
   DriveSet set;
   if (!a.update.empty()) {
     const Map old = io::read_map(a.update);
@@ -117,6 +130,16 @@ DriveSet read_drives(const Args& a, const MapperConfig& config) {
     if (!old.georeferenced)
       std::fprintf(stderr, "mapper: WARNING %s is not georeferenced: a new drive's GPS cannot place it in that map\n",
                    a.update.c_str());
+  }
+  if (streamed(a)) {
+    for (const std::string& log : a.logs) {
+      add_log_fixes(&set, log, config, log_options);
+      const CollectedDrive& d = set.logs.back();
+      std::fprintf(stderr, "mapper: %s: %llu of %llu GPS fixes accepted in %llu scans (first pass, %.2f s)\n",
+                   log.c_str(), static_cast<unsigned long long>(d.fixes_accepted),
+                   static_cast<unsigned long long>(d.fixes), static_cast<unsigned long long>(d.scans), d.seconds);
+    }
+    return set;
   }
   for (const std::string& log : a.logs) {
     CollectedDrive drive = collect_frames(log, config, log_options);
@@ -224,7 +247,7 @@ int run(int argc, char** argv) {
   if (!a.trajectory.empty() && a.trajectory_origin.empty())
     throw app::UsageError("--trajectory needs --trajectory-origin LAT,LON,ALT");
 
-  const DriveSet drive = read_drives(a, config);
+  DriveSet drive = read_drives(a, config);
 
   Map map;
   std::unique_ptr<mapping::MappingResult> result;
@@ -243,15 +266,24 @@ int run(int argc, char** argv) {
     if (!drive.has_origin)
       std::fprintf(stderr, "mapper: no usable GPS fix: the map is in the odometry frame with the first pose fixed\n");
     std::map<std::string, std::unique_ptr<app::Progress>> bars;
-    result = std::make_unique<mapping::MappingResult>(
-        mapping::build_map(drive.frames, drive.gps, drive.priors, config.mapping, progress_bars(&bars, !a.quiet)));
+    if (streamed(a)) {
+      LogFeed feed(&drive, a.logs, config, log_options_of(a), StreamProgress{!a.quiet});
+      result = std::make_unique<mapping::MappingResult>(mapping::build_map(
+          feed, drive.gps, drive.priors, stream_layout(drive, config.mapping.gps), config.mapping,
+          progress_bars(&bars, !a.quiet)));
+    } else {
+      result = std::make_unique<mapping::MappingResult>(
+          mapping::build_map(drive.frames, drive.gps, drive.priors, config.mapping, progress_bars(&bars, !a.quiet)));
+    }
+    std::vector<mapping::KeyFrame>().swap(drive.frames);  // the map frames are in the result
     report_drive_parts(drive, *result);
     if (!result->ok) throw std::runtime_error(result->message);
     // The map holds the map frames only (the frame budget's revisits stay out).
     DriveSet kept = drive;
-    kept.frames = mapping::select_frames(drive.frames, *result);
+    kept.frames = std::move(result->frames);
     map = assemble_map(kept.frames, {result->poses, result->covariances}, drive.has_origin, drive.origin,
                        drive.mounting, provenance_of(a, params, "optimised: Lu-Milios over ICP and GPS constraints"));
+    for (auto& f : kept.frames) f.scan = ScanPoints{};  // the map has them now
     dead_reckoning = result->initial_poses;
     if (drive.drives() > 1) map.drives = drive.labels;
     if (drive.drives() > 1 || a.keep_fixes) map.fixes = map_fixes(kept);
@@ -263,9 +295,15 @@ int run(int argc, char** argv) {
   std::fprintf(stderr, "mapper: wrote %s (%zu frames)\n", a.out.c_str(), map.frames.size());
   if (!a.poses.empty()) io::write_pose_csv(a.poses, frame_pose_table(map)), std::fprintf(stderr, "mapper: wrote %s\n", a.poses.c_str());
   if (!a.dead_reckoning.empty() && !dead_reckoning.empty()) {
-    Map dr = map;
-    for (std::size_t k = 0; k < dr.frames.size() && k < dead_reckoning.size(); ++k) dr.frames[k].pose = dead_reckoning[k];
-    io::write_pose_csv(a.dead_reckoning, frame_pose_table(dr));
+    // The map's own frames with the dead-reckoned poses for a moment (no copy of the scans).
+    auto swap_poses = [&] {
+      for (std::size_t k = 0; k < map.frames.size() && k < dead_reckoning.size(); ++k)
+        std::swap(map.frames[k].pose, dead_reckoning[k]);
+    };
+    swap_poses();
+    const io::PoseTable table = frame_pose_table(map);
+    swap_poses();
+    io::write_pose_csv(a.dead_reckoning, table);
     std::fprintf(stderr, "mapper: wrote %s\n", a.dead_reckoning.c_str());
   }
   if (!a.tum.empty()) {

@@ -202,6 +202,7 @@ SensorMounting CarmenReader::mounting() const {
 }
 
 const std::string& CarmenReader::path() const { return impl_->path; }
+double CarmenReader::fraction_read() const { return impl_->lines.fraction_read(); }
 
 Drive read_drive(const std::string& path, CarmenReadOptions options, CarmenReadStats* stats) {
   CarmenReader reader(path, options);

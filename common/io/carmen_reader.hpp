@@ -38,6 +38,7 @@ class CarmenReader : public LogSource {
   /// Laser mounting from the PARAM lines read so far (zero when none).
   SensorMounting mounting() const override;
   const std::string& path() const override;
+  double fraction_read() const override;
 
  private:
   struct Impl;

@@ -1,8 +1,10 @@
 #include "io/line_reader.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -48,6 +50,14 @@ LineReader::LineReader(const std::string& path, std::size_t max_line_bytes)
   if (!file_)
     throw FileError(name_, 0, "", std::string("cannot open: ") + (errno ? std::strerror(errno) : "out of memory"));
   gzbuffer(file_, kGzBufferBytes);
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode)) file_bytes_ = static_cast<std::int64_t>(st.st_size);
+}
+
+double LineReader::fraction_read() const {
+  if (!file_ || file_bytes_ <= 0) return -1.0;
+  const z_off_t at = gzoffset(file_);
+  return at < 0 ? -1.0 : std::min(1.0, static_cast<double>(at) / static_cast<double>(file_bytes_));
 }
 
 LineReader::~LineReader() {

@@ -33,6 +33,9 @@ class LineReader {
   std::uint64_t line_number() const { return line_number_; }
   /// The path as given, or "<stdin>".
   const std::string& name() const { return name_; }
+  /// Share of the file read so far, in [0, 1] (of the compressed bytes for gzip); -1
+  /// for standard input.
+  double fraction_read() const;
 
  private:
   bool fill();
@@ -51,6 +54,7 @@ class LineReader {
   bool eof_ = false;
   bool truncated_ = false;  ///< gzip stream cut short: reported after the last complete line
   std::uint64_t line_number_ = 0;
+  std::int64_t file_bytes_ = 0;  ///< size on disk (0: unknown)
 };
 
 /// Output side: plain or gzip (path ending in ".gz"), or stdout ("-"). Throws

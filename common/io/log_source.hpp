@@ -65,6 +65,8 @@ class LogSource {
   virtual bool has_mounting() const = 0;
   virtual SensorMounting mounting() const = 0;
   virtual const std::string& path() const = 0;
+  /// Share of the log read so far in [0, 1], or -1 when unknown (standard input, bags).
+  virtual double fraction_read() const { return -1.0; }
 };
 
 }  // namespace umbra::io

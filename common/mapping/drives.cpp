@@ -38,8 +38,17 @@ DriveTimeline make_timeline(const std::vector<KeyFrame>& frames, const std::vect
   };
   for (const auto& f : frames) extend(f.drive, f.timestamp_s);
   for (const auto& g : gps) extend(g.drive, g.timestamp_s);
+  return make_timeline(first, last, gap_s);
+}
+
+double timeline_gap_s(const GpsAnchorConfig& config) {
+  return 10.0 * std::max(config.window_gap_s, config.max_time_to_frame_s) + 1000.0;
+}
+
+DriveTimeline make_timeline(const std::vector<double>& first, const std::vector<double>& last, double gap_s) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   DriveTimeline out;
-  out.offset_s.assign(static_cast<std::size_t>(drives), 0.0);
+  out.offset_s.assign(first.size(), 0.0);
   double end = -kInf;  // end of the previous drive on the timeline
   for (std::size_t d = 0; d < out.offset_s.size(); ++d) {
     if (first[d] == kInf) continue;

@@ -41,6 +41,11 @@ struct DriveTimeline {
 };
 DriveTimeline make_timeline(const std::vector<KeyFrame>& frames, const std::vector<GpsObservation>& gps,
                             int drives, double gap_s);
+/// The same from each drive's first and last time (its frames' and fixes'; infinity and
+/// -infinity for a drive with neither).
+DriveTimeline make_timeline(const std::vector<double>& first_s, const std::vector<double>& last_s, double gap_s);
+/// The gap between drives on the timeline the map builder uses.
+double timeline_gap_s(const GpsAnchorConfig& config);
 std::vector<KeyFrame> on_timeline(const std::vector<KeyFrame>& frames, const DriveTimeline& timeline);
 std::vector<GpsObservation> on_timeline(const std::vector<GpsObservation>& gps, const DriveTimeline& timeline);
 

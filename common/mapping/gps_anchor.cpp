@@ -110,13 +110,17 @@ std::vector<GpsObservation> reject_gps_outliers(const std::vector<GpsObservation
 }
 
 int nearest_frame(const std::vector<KeyFrame>& frames, double t, double max_dt_s) {
-  if (frames.empty()) return -1;
-  auto it = std::lower_bound(frames.begin(), frames.end(), t,
-                             [](const KeyFrame& f, double time) { return f.timestamp_s < time; });
+  return nearest_frame(frames, frames.size(), t, max_dt_s);
+}
+
+int nearest_frame(const std::vector<KeyFrame>& frames, std::size_t limit, double t, double max_dt_s) {
+  const auto end = frames.begin() + static_cast<std::ptrdiff_t>(std::min(limit, frames.size()));
+  if (end == frames.begin()) return -1;
+  auto it = std::lower_bound(frames.begin(), end, t, [](const KeyFrame& f, double time) { return f.timestamp_s < time; });
   int best = -1;
   double best_dt = max_dt_s;
   for (auto c : {it, it == frames.begin() ? it : it - 1}) {
-    if (c == frames.end()) continue;
+    if (c == end) continue;
     const double dt = std::abs(c->timestamp_s - t);
     if (dt <= best_dt) best_dt = dt, best = static_cast<int>(c - frames.begin());
   }
@@ -172,10 +176,10 @@ GpsConstraintStats add_gps_constraints(const std::vector<KeyFrame>& frames, cons
   GpsConstraintStats stats;
   const std::size_t limit = std::min(frame_limit, frames.size());
   if (limit == 0) return stats;
-  const std::vector<KeyFrame> usable(frames.begin(), frames.begin() + static_cast<std::ptrdiff_t>(limit));
+  const std::vector<KeyFrame>& usable = frames;  // the first `limit` of them (no copy: frames hold scans)
   if (config.mode == "fixes") {
     for (const auto& g : gps) {
-      const int node = nearest_frame(usable, g.timestamp_s, config.max_time_to_frame_s);
+      const int node = nearest_frame(usable, limit, g.timestamp_s, config.max_time_to_frame_s);
       if (node < 0) {
         ++stats.fixes_unmatched;
         continue;
@@ -194,7 +198,7 @@ GpsConstraintStats add_gps_constraints(const std::vector<KeyFrame>& frames, cons
   std::vector<std::pair<int, std::pair<Pose2, Eigen::Matrix3d>>> anchors;
   for (const auto& w : windows) {
     const double mid_t = 0.5 * (gps[w.begin].timestamp_s + gps[w.end - 1].timestamp_s);
-    const int node = nearest_frame(usable, mid_t, 1e9);
+    const int node = nearest_frame(usable, limit, mid_t, 1e9);
     Pose2 pose;
     Eigen::Matrix3d cov;
     if (node < 0 || !window_pose(usable, gps, w, node, config, &pose, &cov)) {

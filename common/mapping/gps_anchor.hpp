@@ -66,6 +66,8 @@ GpsAlignment align_odometry(const std::vector<GpsObservation>& gps, const GpsWin
 
 /// Index of the frame nearest in time to t, or -1 when none is within max_dt_s.
 int nearest_frame(const std::vector<KeyFrame>& frames, double t, double max_dt_s);
+/// The same among the first `limit` frames only.
+int nearest_frame(const std::vector<KeyFrame>& frames, std::size_t limit, double t, double max_dt_s);
 
 struct GpsConstraintStats {
   std::size_t fixes_used = 0;

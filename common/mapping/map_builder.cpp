@@ -15,15 +15,19 @@ using Clock = std::chrono::steady_clock;
 
 class Builder {
  public:
-  Builder(const std::vector<KeyFrame>& frames, const std::vector<GpsObservation>& gps,
-          const std::vector<FramePrior>& priors, int drives, const MappingConfig& config,
-          const ProgressCallback& progress)
-      : result_(), network_(frames), gps_(reject_gps_outliers(gps, config.gps, &result_.gps_outliers)),
-        priors_(priors), drives_(drives), config_(config), progress_(progress),
+  // `gps` on the timeline; the frames come from `feed` in their drives' own time.
+  Builder(FrameFeed& feed, const std::vector<GpsObservation>& gps, const std::vector<FramePrior>& priors,
+          const StreamLayout& layout, const MappingConfig& config, const ProgressCallback& progress)
+      : result_(), gps_(reject_gps_outliers(gps, config.gps, &result_.gps_outliers)),
+        priors_(priors), drives_(std::max(layout.drives, 1)), config_(config), progress_(progress),
         front_(config.sequential, config.odometry_noise, config.icp, config.loops.correlative,
                config.icp_covariance_scale),
-        loops_(config.loops, config.dense, config.icp, config.icp_covariance_scale) {
-    if (!priors.empty()) has_prior_.assign(frames.size(), false);
+        loops_(config.loops, config.dense, config.icp, config.icp_covariance_scale), feed_(feed),
+        timeline_(layout.timeline) {
+    timeline_.offset_s.resize(static_cast<std::size_t>(drives_), 0.0);
+    int last = -1;
+    for (const auto& p : priors) last = std::max(last, p.frame);
+    has_prior_.assign(static_cast<std::size_t>(last + 1), false);
     for (const auto& p : priors) has_prior_[static_cast<std::size_t>(p.frame)] = true;
   }
 
@@ -50,13 +54,20 @@ class Builder {
   }
   void collect_stats();
   void select_map_frames();
+  /// Takes the next frame from the feed into the network; false at its end (or when it
+  /// breaks the layout: the message says why).
+  bool pull();
+  /// The scan of frame `freed` when no registration will use it again (no map frame).
+  void release_if_passed(int freed);
 
   MappingResult result_;  // before gps_, whose initialiser fills its outlier count
   Network network_;
   const std::vector<GpsObservation> gps_;
   const std::vector<FramePrior>& priors_;
   std::vector<bool> has_prior_;  // per frame
-  bool prior_at(int k) const { return !has_prior_.empty() && has_prior_[static_cast<std::size_t>(k)]; }
+  bool prior_at(int k) const {
+    return static_cast<std::size_t>(k) < has_prior_.size() && has_prior_[static_cast<std::size_t>(k)];
+  }
   const int drives_;
   const MappingConfig& config_;
   const ProgressCallback& progress_;
@@ -86,20 +97,53 @@ class Builder {
   int first_free(int k, const std::vector<Link>& closures);
   double last_global_solve_m_ = -1e18;
   bool is_ghost_link(const Link& l) const { return role(l.from) == Role::kGhost || role(l.to) == Role::kGhost; }
+  FrameFeed& feed_;
+  DriveTimeline timeline_;
+  std::vector<Pose2> odometry_to_map_;  // per drive
+  std::vector<double> own_time_s_;      // per frame: its timestamp before the timeline's shift
+  bool feed_broken_ = false;
 };
 
 // Section 3.3, per drive: each drive's odometry aligned by its own entry window.
+// The frames' poses follow as they arrive (pull).
 void Builder::initialise() {
-  std::vector<Pose2> odometry_to_map(static_cast<std::size_t>(drives_));  // identity without GPS
+  odometry_to_map_.assign(static_cast<std::size_t>(drives_), Pose2());  // identity without GPS
   for (int d = 0; d < drives_; ++d) {
     const DriveAlignment a = align_drive(gps_, d, config_.gps);
-    odometry_to_map[static_cast<std::size_t>(d)] = a.odometry_to_map;
+    odometry_to_map_[static_cast<std::size_t>(d)] = a.odometry_to_map;
     result_.drive_alignments.push_back(a.fit);
     if (d == 0) result_.initial_alignment = a.fit;
   }
-  for (int k = 0; k < network_.size(); ++k)
-    network_.pose(k) = odometry_to_map[static_cast<std::size_t>(network_.frame(k).drive)] * network_.frame(k).odometry;
-  result_.initial_poses = network_.poses();
+}
+
+bool Builder::pull() {
+  KeyFrame f;
+  if (feed_broken_ || !feed_.next(&f)) return false;
+  const int k = network_.size();
+  const int previous = k == 0 ? -1 : network_.frame(k - 1).drive;
+  const std::string where = "frame " + std::to_string(k) + " (drive " + std::to_string(f.drive) + ")";
+  if (f.drive != previous && f.drive != previous + 1)
+    result_.message = where + " follows drive " + std::to_string(previous) +
+                      ": drives must be numbered 0, 1, ... in order, each drive's frames together";
+  else if (f.drive >= drives_)
+    result_.message = where + ": the layout has " + std::to_string(drives_) + " drives";
+  else if (f.drive == previous && !(f.timestamp_s > own_time_s_.back()))
+    result_.message = where + ": the time does not increase within the drive";
+  if (!result_.message.empty()) return feed_broken_ = true, false;
+  own_time_s_.push_back(f.timestamp_s);
+  f.timestamp_s += timeline_.shift(f.drive);
+  const Pose2 pose = odometry_to_map_[static_cast<std::size_t>(f.drive)] * f.odometry;
+  network_.append(std::move(f));
+  network_.pose(k) = pose;
+  result_.initial_poses.push_back(pose);
+  places_.emplace_back();
+  return true;
+}
+
+// Frames that are no map frame are never registered against again once this far behind
+// the newest one (the front end's predecessors, long links and local map): their scans go.
+void Builder::release_if_passed(int freed) {
+  if (freed >= 0 && role(freed) != Role::kMapFrame) network_.release_scan(freed);
 }
 
 // The loop closures of frame k among the links added since `first`.
@@ -138,20 +182,21 @@ bool Builder::check_drives() {
 }
 
 void Builder::build_network() {
-  const int n = network_.size();
   const auto windows = split_windows(gps_, config_.gps.window_gap_s);
   const int lag = release_lag(config_.sequential);
-  places_.assign(static_cast<std::size_t>(std::max(n, 1)), Place{});
+  const int scan_lag = std::max(lag, config_.sequential.local_map_max_frames + 1);
   places_.front().role = Role::kMapFrame;
   map_frames_.assign(1, 0);
-  for (int k = 1; k < n; ++k) {
-    report("registration", static_cast<std::size_t>(k), static_cast<std::size_t>(n));
+  const std::size_t expected = feed_.expected();
+  for (int k = 1; k < network_.size() || pull(); ++k) {
+    if (expected > 0) report("registration", static_cast<std::size_t>(k), expected);
     const bool near_gps = in_gps_window(network_.frame(k).timestamp_s, windows);
     bool resolve = false;
     const bool same_drive = network_.frame(k).drive == network_.frame(k - 1).drive;
     if (role(k - 1) != Role::kGhost || !same_drive || prior_at(k) || !follow_on_map(k, near_gps, &resolve))
       resolve = register_frame(k, near_gps) || resolve;
     if (k - lag >= 0 && role(k - lag) != Role::kMapFrame) network_.release_reference(k - lag);
+    release_if_passed(k - scan_lag);
     // A new GPS window (the exit of the blocked area) corrects the drift like a loop does.
     std::size_t seen = 0;
     for (const auto& w : windows)
@@ -162,7 +207,9 @@ void Builder::build_network() {
       loops_.reset();
     }
   }
-  report("registration", static_cast<std::size_t>(n), static_cast<std::size_t>(n));
+  const int n = network_.size();
+  for (int k = std::max(0, n - scan_lag); k < n; ++k) release_if_passed(k);
+  if (expected > 0) report("registration", static_cast<std::size_t>(n), static_cast<std::size_t>(n));
 }
 
 // Closes loops from frame k; with `snap`, a small closure ties the newest frame to the
@@ -401,6 +448,8 @@ void Builder::select_map_frames() {
     slot[k] = static_cast<int>(s);
     result_.map_frames.push_back(k);
     result_.poses.push_back(network_.pose(static_cast<int>(k)));
+    result_.frames.push_back(network_.take_frame(static_cast<int>(k)));
+    result_.frames.back().timestamp_s = own_time_s_[k];
     if (k < initial.size()) result_.initial_poses.push_back(initial[k]);
     if (k < covariances.size()) result_.covariances.push_back(covariances[k]);
   }
@@ -410,20 +459,44 @@ void Builder::select_map_frames() {
   }
 }
 
-MappingResult Builder::run() {
-  const int n = network_.size();
-  if (n < 2) {
-    result_.message = "a map needs at least 2 frames, got " + std::to_string(n);
-    return result_;
+// The frames of a vector, copied one at a time (the network frees those it no longer needs).
+class VectorFeed : public FrameFeed {
+ public:
+  explicit VectorFeed(const std::vector<KeyFrame>& frames) : frames_(frames) {}
+  bool next(KeyFrame* out) override {
+    if (next_ >= frames_.size()) return false;
+    *out = frames_[next_++];
+    return true;
   }
+  std::size_t expected() const override { return frames_.size(); }
+
+ private:
+  const std::vector<KeyFrame>& frames_;
+  std::size_t next_ = 0;
+};
+
+MappingResult Builder::run() {
   auto t0 = Clock::now();
   initialise();
   result_.georeferenced = !gps_.empty();
   time_stage("initialise", t0);
 
   t0 = Clock::now();
+  if (pull()) pull();
+  if (network_.size() < 2) {
+    if (result_.message.empty()) result_.message = "a map needs at least 2 frames, got " + std::to_string(network_.size());
+    return result_;
+  }
   build_network();
   time_stage("registration", t0);
+  if (!result_.message.empty()) return result_;  // the feed broke the layout
+  const int n = network_.size();
+  for (const auto& p : priors_)
+    if (p.frame >= n) return result_.message = "a pose prior on frame " + std::to_string(p.frame) + ", which does not exist", result_;
+  if (drives_ > 1 && network_.frame(n - 1).drive + 1 < drives_)
+    return result_.message = "drive " + std::to_string(drives_ - 1) + " has no frames", result_;
+  result_.scans_released = network_.scans_released();
+  result_.scan_bytes_released = network_.scan_bytes_released();
   if (!check_drives()) return result_;
 
   t0 = Clock::now();
@@ -492,12 +565,26 @@ MappingResult build_map(const std::vector<KeyFrame>& frames, const std::vector<G
   for (const auto& p : priors)
     if (p.frame < 0 || p.frame >= static_cast<int>(frames.size()))
       return bad.message = "a pose prior on frame " + std::to_string(p.frame) + ", which does not exist", bad;
-  if (drives <= 1) return Builder(frames, gps, priors, 1, config, progress).run();
+  VectorFeed feed(frames);
+  StreamLayout stream;
+  stream.drives = std::max(drives, 1);
+  if (drives <= 1) return Builder(feed, gps, priors, stream, config, progress).run();
   // One timeline: the time-based steps (GPS windows, the frame nearest a fix) never mix drives.
-  const double gap_s = 10.0 * std::max(config.gps.window_gap_s, config.gps.max_time_to_frame_s) + 1000.0;
-  const DriveTimeline timeline = make_timeline(frames, gps, drives, gap_s);
-  const std::vector<KeyFrame> shifted = on_timeline(frames, timeline);
-  return Builder(shifted, on_timeline(gps, timeline), priors, drives, config, progress).run();
+  stream.timeline = make_timeline(frames, gps, drives, timeline_gap_s(config.gps));
+  return Builder(feed, on_timeline(gps, stream.timeline), priors, stream, config, progress).run();
+}
+
+MappingResult build_map(FrameFeed& frames, const std::vector<GpsObservation>& gps,
+                        const std::vector<FramePrior>& priors, const StreamLayout& layout,
+                        const MappingConfig& config, const ProgressCallback& progress) {
+  MappingResult bad;
+  for (const auto& g : gps)
+    if (g.drive < 0 || g.drive >= std::max(layout.drives, 1))
+      return bad.message = "a GPS fix of drive " + std::to_string(g.drive) + ", which has no frames", bad;
+  for (const auto& p : priors)
+    if (p.frame < 0) return bad.message = "a pose prior on frame " + std::to_string(p.frame) + ", which does not exist", bad;
+  return Builder(frames, layout.drives > 1 ? on_timeline(gps, layout.timeline) : gps, priors, layout, config, progress)
+      .run();
 }
 
 }  // namespace umbra::mapping

@@ -56,6 +56,26 @@ struct MappingConfig {
   bool odometry_between_prior_frames = false;
 };
 
+/// Frames one at a time, in build_map's order (drives 0, 1, ... in turn, each drive's
+/// frames in time order): the mapper feeds a drive as it reads the log, so that a frame
+/// that is no map frame is freed once the build has passed it.
+class FrameFeed {
+ public:
+  virtual ~FrameFeed() = default;
+  /// The next frame (in its drive's own time); false at the end. May throw (a log that
+  /// cannot be read): the build stops with it.
+  virtual bool next(KeyFrame* out) = 0;
+  /// Frames expected in all, for the registration's progress (0: unknown, not reported).
+  virtual std::size_t expected() const { return 0; }
+};
+
+/// What a streamed build needs before its first frame: how many drives, and (several
+/// drives) the timeline their frames and fixes go on (drives.hpp).
+struct StreamLayout {
+  int drives = 1;
+  DriveTimeline timeline;
+};
+
 /// Progress of a long stage: (stage name, done, total).
 using ProgressCallback = std::function<void(const std::string&, std::size_t, std::size_t)>;
 
@@ -73,6 +93,10 @@ struct MappingResult {
   /// place a map frame already holds (frame_budget.hpp). The vectors below and the
   /// edges' indices are per map frame.
   std::vector<std::size_t> map_frames;
+  /// The map frames themselves (scans included, their own timestamps), per map frame.
+  std::vector<KeyFrame> frames;
+  /// Frames that are no map frame: their scans were freed during the build (count, bytes).
+  std::size_t scans_released = 0, scan_bytes_released = 0;
   std::size_t revisits = 0;  ///< frames that only revisited a map frame's place ...
   std::size_t ghosts = 0;    ///< ... of which these left no link in the network
   std::vector<Pose2> initial_poses;  ///< dead reckoning in the map frame
@@ -115,5 +139,13 @@ MappingResult build_map(const std::vector<KeyFrame>& frames, const std::vector<G
 MappingResult build_map(const std::vector<KeyFrame>& frames, const std::vector<GpsObservation>& gps,
                         const std::vector<FramePrior>& priors, const MappingConfig& config,
                         const ProgressCallback& progress = {});
+
+/// The same, the frames streamed from `frames` (the result is identical to the vector's),
+/// `gps` (every drive's fixes, in their drives' own time) known before the first frame.
+/// The frames that are no map frame are freed as the build passes them; the map frames
+/// come back in MappingResult::frames.
+MappingResult build_map(FrameFeed& frames, const std::vector<GpsObservation>& gps,
+                        const std::vector<FramePrior>& priors, const StreamLayout& layout,
+                        const MappingConfig& config, const ProgressCallback& progress = {});
 
 }  // namespace umbra::mapping

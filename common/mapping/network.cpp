@@ -11,11 +11,30 @@ Eigen::Vector2d scan_centre(const ScanPoints& s) {
 
 }  // namespace
 
-Network::Network(const std::vector<KeyFrame>& frames) : frames_(frames) {
-  refs_.resize(frames.size());
-  for (const auto& f : frames) centres_.push_back(scan_centre(f.scan));
-  for (const auto& f : frames) poses_.push_back(f.odometry);
-  travel_at_.assign(frames.size(), 0.0);
+std::size_t scan_bytes(const ScanPoints& scan) {
+  return (scan.points.capacity() + scan.normals.capacity()) * sizeof(Eigen::Vector2d);
+}
+
+Network::Network(const std::vector<KeyFrame>& frames) {
+  for (const auto& f : frames) append(f);
+}
+
+int Network::append(KeyFrame frame) {
+  refs_.emplace_back();
+  centres_.push_back(scan_centre(frame.scan));
+  poses_.push_back(frame.odometry);
+  travel_at_.push_back(0.0);
+  frames_.push_back(std::move(frame));
+  return size() - 1;
+}
+
+void Network::release_scan(int k) {
+  release_reference(k);
+  ScanPoints& s = frames_[static_cast<std::size_t>(k)].scan;
+  if (s.points.capacity() == 0 && s.normals.capacity() == 0) return;
+  ++scans_released_;
+  scan_bytes_released_ += scan_bytes(s);
+  s = ScanPoints{};  // move-assigned: the buffers go
 }
 
 const registration::ReferenceScan& Network::reference(int k) const {

@@ -37,7 +37,11 @@ struct ConstraintCounts {
 
 class Network {
  public:
+  Network() = default;
+  /// A network of copies of `frames` (as if each were appended).
   explicit Network(const std::vector<KeyFrame>& frames);
+  /// Adds the next frame (its pose estimate: its odometry); returns its index.
+  int append(KeyFrame frame);
 
   const std::vector<KeyFrame>& frames() const { return frames_; }
   const KeyFrame& frame(int k) const { return frames_[static_cast<std::size_t>(k)]; }
@@ -47,6 +51,14 @@ class Network {
   const registration::ReferenceScan& reference(int k) const;
   /// Frees frame k's reference once no registration will use it again.
   void release_reference(int k) { refs_[static_cast<std::size_t>(k)].reset(); }
+  /// Frees frame k's scan and reference for good (its pose, links and scan centre stay):
+  /// for frames no registration will use again.
+  void release_scan(int k);
+  /// Frames whose scans release_scan freed, and the bytes their points and normals held.
+  std::size_t scans_released() const { return scans_released_; }
+  std::size_t scan_bytes_released() const { return scan_bytes_released_; }
+  /// Moves frame k out (its scan with it): the last use of the network's frames.
+  KeyFrame take_frame(int k) { return std::move(frames_[static_cast<std::size_t>(k)]); }
   const std::vector<Eigen::Vector2d>& scan_centres() const { return centres_; }
 
   std::vector<Pose2>& poses() { return poses_; }
@@ -88,13 +100,17 @@ class Network {
                 double covariance_scale);
 
  private:
-  const std::vector<KeyFrame>& frames_;
+  std::vector<KeyFrame> frames_;
   mutable std::vector<std::unique_ptr<registration::ReferenceScan>> refs_;
   std::vector<Eigen::Vector2d> centres_;
   std::vector<Pose2> poses_;
   std::vector<double> travel_at_;
   std::vector<Link> links_;
   std::set<std::pair<int, int>> linked_;
+  std::size_t scans_released_ = 0, scan_bytes_released_ = 0;
 };
+
+/// Bytes a scan's points and normals hold (their capacity).
+std::size_t scan_bytes(const ScanPoints& scan);
 
 }  // namespace umbra::mapping
