@@ -71,6 +71,8 @@ std::string format_summary(const CollectedDrive& d, const mapping::MappingResult
   s += format("  budget     %zu of %zu frames kept as map frames; %zu only revisited a map frame's place (%zu of them "
               "left no link: their places had their share of visits)\n",
               r->map_frames.size(), r->map_frames.size() + r->revisits, r->revisits, r->ghosts);
+  s += format("  memory     %zu frames that are no map frame freed their scans once registered (%.1f MB)\n",
+              r->scans_released, static_cast<double>(r->scan_bytes_released) / (1024.0 * 1024.0));
   s += format("  network    sequential %zu/%zu, loops %zu/%zu, dense %zu/%zu (kept/tried); %zu registration constraints "
            "dropped as outliers after the solve\n",
            r->sequential.kept, r->sequential.tried, r->loops.kept, r->loops.tried, r->dense.kept, r->dense.tried,

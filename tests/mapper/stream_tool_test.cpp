@@ -1,0 +1,128 @@
+// mapper streams a log file into the map builder (issue 11, item 4): the map is the one
+// it builds from the same log read into memory first (standard input is read that way),
+// the frames that are no map frame are freed during the build (the summary says how
+// many), and it reports its progress (share of the log read, frames, memory) unless
+// --quiet. The synthetic city block driven twice round: the second lap revisits.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "geo/local_frame.hpp"
+#include "io/carmen_writer.hpp"
+#include "io/map_file.hpp"
+#include "support/synthetic_world.hpp"
+
+namespace umbra {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kBin = UMBRA_BIN_DIR;
+const GeodeticPoint kOrigin{31.2060, 121.4420, 14.0};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Twice round the block, 1 m per scan, odometry 2 % long, RTK fixes over the first and
+/// last 12 m.
+void write_log(const fs::path& path) {
+  const testing::World world = testing::city_block_world();
+  const std::vector<Pose2> truth = testing::two_laps_around_the_block();
+  std::mt19937 rng(23);
+  std::normal_distribution<double> n(0.0, 1.0);
+  testing::LaserSpec laser;
+  laser.range_noise_m = 0.01;
+  const geo::LocalFrame frame(kOrigin);
+  Drive d;
+  Pose2 odometry;
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    if (k > 0) {
+      const Pose2 step = truth[k - 1].between(truth[k]);
+      odometry = odometry * Pose2(1.02 * step.x + 0.005 * n(rng), 1.02 * step.y + 0.005 * n(rng),
+                                  step.heading + 0.001 * n(rng));
+    }
+    const double t = 100.0 + static_cast<double>(k);
+    LaserScan scan = testing::make_scan(world, truth[k], laser, 5000u + static_cast<unsigned>(k));
+    scan.timestamp_s = t;
+    d.scans.push_back(scan);
+    OdometryReading o;
+    o.timestamp_s = t;
+    o.pose = odometry;
+    d.odometry.push_back(o);
+    if (k < 12 || k + 12 >= truth.size()) {
+      GpsFix f;
+      f.timestamp_s = t;
+      f.utc_s = t;
+      const GeodeticPoint g = frame.to_geodetic(Eigen::Vector2d(truth[k].translation() + 0.02 * Eigen::Vector2d(n(rng), n(rng))));
+      f.latitude_deg = g.latitude_deg, f.longitude_deg = g.longitude_deg, f.altitude_m = kOrigin.altitude_m;
+      f.quality = 4, f.satellites = 12, f.hdop = 0.8;
+      d.gps.push_back(f);
+    }
+  }
+  io::write_drive(path.string(), d, "synthetic city block, two laps", 6);
+}
+
+class StreamedMapper : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("umbra_stream_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    write_log(dir_ / "laps.log");
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static int run(const std::string& cmd, std::string* err) {
+    const fs::path e = dir_ / "stderr.txt";
+    const int status = std::system((cmd + " 2>" + e.string()).c_str());
+    *err = slurp(e);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  static std::string p(const std::string& name) { return (dir_ / name).string(); }
+  static fs::path dir_;
+};
+fs::path StreamedMapper::dir_;
+
+TEST_F(StreamedMapper, MakesTheMapOfTheLogInMemoryAndFreesTheFramesNotKept) {
+  std::string streamed_err, memory_err;
+  ASSERT_EQ(run(kBin + "/mapper --no-picture --log " + p("laps.log") + " --out " + p("s.map") + " --poses " +
+                    p("s.csv"),
+                &streamed_err),
+            0)
+      << streamed_err;
+  ASSERT_EQ(run("cat " + p("laps.log") + " | " + kBin + "/mapper --no-picture --quiet --log - --out " + p("m.map") +
+                    " --poses " + p("m.csv"),
+                &memory_err),
+            0)
+      << memory_err;
+  EXPECT_EQ(slurp(p("s.csv")), slurp(p("m.csv")));  // the same frames, poses and sigmas, digit for digit
+  const Map s = io::read_map(p("s.map")), m = io::read_map(p("m.map"));
+  ASSERT_EQ(s.frames.size(), m.frames.size());
+  for (std::size_t k = 0; k < s.frames.size(); ++k) {
+    EXPECT_EQ(s.frames[k].timestamp_s, m.frames[k].timestamp_s);
+    EXPECT_LT(translation_distance(s.frames[k].pose, m.frames[k].pose), 1e-9);
+    EXPECT_EQ(s.frames[k].scan.points, m.frames[k].scan.points);
+  }
+  // The first pass, the progress (not --quiet), and the frames freed.
+  EXPECT_NE(streamed_err.find("GPS fixes accepted in"), std::string::npos) << streamed_err;
+  EXPECT_TRUE(std::regex_search(streamed_err, std::regex("laps.log: 100% read, \\d+ frames from \\d+ scans .*memory \\d+ MB")))
+      << streamed_err;
+  std::smatch freed;
+  ASSERT_TRUE(std::regex_search(streamed_err, freed, std::regex("memory +(\\d+) frames that are no map frame freed")))
+      << streamed_err;
+  EXPECT_GT(std::stoi(freed[1]), 50);  // most of the second lap
+  EXPECT_EQ(memory_err.find("% read"), std::string::npos);  // --quiet, and standard input has no share
+}
+
+}  // namespace
+}  // namespace umbra
