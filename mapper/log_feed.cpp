@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -60,7 +61,7 @@ mapping::StreamLayout stream_layout(const DriveSet& set, const mapping::GpsAncho
 LogFeed::LogFeed(DriveSet* set, const std::vector<std::string>& logs, const MapperConfig& config,
                  const io::LogOptions& log_options, StreamProgress progress)
     : set_(set), logs_(logs), config_(config), log_options_(log_options), progress_(progress),
-      last_report_(std::chrono::steady_clock::now()) {}
+      start_(std::chrono::steady_clock::now()), last_report_(start_) {}
 
 bool LogFeed::next(mapping::KeyFrame* out) {
   if (old_next_ < set_->frames.size()) {  // an earlier map's frames, moved out as they go
@@ -121,10 +122,15 @@ void LogFeed::report(bool force) {
   last_report_ = now;
   const double share = reader_->fraction_read();
   const MemoryUse m = memory_use();
-  std::string read = share >= 0.0 ? std::to_string(static_cast<int>(std::floor(100.0 * share))) + "% read, " : "";
-  std::fprintf(stderr, "mapper: %s: %s%zu frames from %llu scans (%zu frames in all), memory %.0f MB (peak %.0f MB)\n",
+  const double wall_s = std::chrono::duration<double>(now - start_).count();
+  const double cpu_s = static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+  const std::string read = share >= 0.0 ? std::to_string(static_cast<int>(std::floor(100.0 * share))) + "% read, " : "";
+  std::fprintf(stderr,
+               "mapper: %s: %s%zu frames from %llu scans (%zu in all) after %.0f s (CPU %.0f s), memory %.0f MB "
+               "(peak %.0f MB)\n",
                logs_[log_].c_str(), read.c_str(), reader_->drive().frame_count,
-               static_cast<unsigned long long>(reader_->drive().scans), handed_, m.resident_mb, m.peak_mb);
+               static_cast<unsigned long long>(reader_->drive().scans), handed_, wall_s, cpu_s, m.resident_mb,
+               m.peak_mb);
 }
 
 }  // namespace umbra::mapper

@@ -55,7 +55,7 @@ class LogFeed : public mapping::FrameFeed {
   std::size_t log_ = 0;       // the log being read
   std::unique_ptr<DriveReader> reader_;
   std::size_t handed_ = 0;
-  std::chrono::steady_clock::time_point last_report_;
+  std::chrono::steady_clock::time_point start_, last_report_;
 };
 
 /// The drive set of a streamed run before its first frame: an earlier map's frames and

@@ -115,7 +115,7 @@ TEST_F(StreamedMapper, MakesTheMapOfTheLogInMemoryAndFreesTheFramesNotKept) {
   }
   // The first pass, the progress (not --quiet), and the frames freed.
   EXPECT_NE(streamed_err.find("GPS fixes accepted in"), std::string::npos) << streamed_err;
-  EXPECT_TRUE(std::regex_search(streamed_err, std::regex("laps.log: 100% read, \\d+ frames from \\d+ scans .*memory \\d+ MB")))
+  EXPECT_TRUE(std::regex_search(streamed_err, std::regex("laps.log: 100% read, \\d+ frames from \\d+ scans .* after \\d+ s \\(CPU \\d+ s\\), memory \\d+ MB")))
       << streamed_err;
   std::smatch freed;
   ASSERT_TRUE(std::regex_search(streamed_err, freed, std::regex("memory +(\\d+) frames that are no map frame freed")))
