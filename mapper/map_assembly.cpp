@@ -7,9 +7,12 @@
 
 namespace umbra::mapper {
 
-Map assemble_map(const std::vector<mapping::KeyFrame>& frames, const FramePoses& poses, bool georeferenced,
-                 const GeodeticPoint& origin, const SensorMounting& mounting,
-                 std::vector<std::pair<std::string, std::string>> provenance) {
+namespace {
+
+template <typename Frames, typename TakeScan>
+Map assemble(Frames& frames, const FramePoses& poses, bool georeferenced, const GeodeticPoint& origin,
+             const SensorMounting& mounting, std::vector<std::pair<std::string, std::string>> provenance,
+             TakeScan take_scan) {
   Map map;
   map.georeferenced = georeferenced;
   map.origin = origin;
@@ -22,11 +25,27 @@ Map assemble_map(const std::vector<mapping::KeyFrame>& frames, const FramePoses&
     f.timestamp_s = frames[k].timestamp_s;
     f.pose = poses.poses[k];
     f.covariance = k < poses.covariances.size() ? poses.covariances[k] : Eigen::Matrix3d::Zero();
-    f.scan = frames[k].scan;
+    f.scan = take_scan(frames[k]);
     f.drive = static_cast<std::uint32_t>(frames[k].drive);
     map.frames.push_back(std::move(f));
   }
   return map;
+}
+
+}  // namespace
+
+Map assemble_map(const std::vector<mapping::KeyFrame>& frames, const FramePoses& poses, bool georeferenced,
+                 const GeodeticPoint& origin, const SensorMounting& mounting,
+                 std::vector<std::pair<std::string, std::string>> provenance) {
+  return assemble(frames, poses, georeferenced, origin, mounting, std::move(provenance),
+                  [](const mapping::KeyFrame& f) { return f.scan; });
+}
+
+Map assemble_map(std::vector<mapping::KeyFrame>* frames, const FramePoses& poses, bool georeferenced,
+                 const GeodeticPoint& origin, const SensorMounting& mounting,
+                 std::vector<std::pair<std::string, std::string>> provenance) {
+  return assemble(*frames, poses, georeferenced, origin, mounting, std::move(provenance),
+                  [](mapping::KeyFrame& f) { return std::move(f.scan); });
 }
 
 namespace {

@@ -19,6 +19,11 @@ Map assemble_map(const std::vector<mapping::KeyFrame>& frames, const FramePoses&
                  const GeodeticPoint& origin, const SensorMounting& mounting,
                  std::vector<std::pair<std::string, std::string>> provenance);
 
+/// The same, the scans moved out of `frames` into the map (no second copy of them).
+Map assemble_map(std::vector<mapping::KeyFrame>* frames, const FramePoses& poses, bool georeferenced,
+                 const GeodeticPoint& origin, const SensorMounting& mounting,
+                 std::vector<std::pair<std::string, std::string>> provenance);
+
 /// One row per map frame: shared pose columns, then frame_id, sigma_x, sigma_y, sigma_heading, points,
 /// drive (the 0-based index of the frame's drive: its --log, after the drives of an --update map).
 io::PoseTable frame_pose_table(const Map& map);

@@ -281,9 +281,8 @@ int run(int argc, char** argv) {
     // The map holds the map frames only (the frame budget's revisits stay out).
     DriveSet kept = drive;
     kept.frames = std::move(result->frames);
-    map = assemble_map(kept.frames, {result->poses, result->covariances}, drive.has_origin, drive.origin,
+    map = assemble_map(&kept.frames, {result->poses, result->covariances}, drive.has_origin, drive.origin,
                        drive.mounting, provenance_of(a, params, "optimised: Lu-Milios over ICP and GPS constraints"));
-    for (auto& f : kept.frames) f.scan = ScanPoints{};  // the map has them now
     dead_reckoning = result->initial_poses;
     if (drive.drives() > 1) map.drives = drive.labels;
     if (drive.drives() > 1 || a.keep_fixes) map.fixes = map_fixes(kept);

@@ -111,6 +111,8 @@ sim::DriveScenario read_drive(Block b, const Sensors& sensors, const std::string
   b.number("laser_rate_hz", &d.laser_rate_hz, {0.01, 100.0}, "Hz");
   b.number("gps_entry_m", &d.gps_windows.entry_m, {0.0, 1e6}, "m");
   b.number("gps_exit_m", &d.gps_windows.exit_m, {0.0, 1e6}, "m");
+  b.number("gps_every_m", &d.gps_windows.every_m, {0.0, 1e7}, "m");
+  b.number("gps_window_m", &d.gps_windows.window_m, {0.0, 1e6}, "m");
   if (b.has("speed_profile")) d.speed_profile = read_speed_profile(b.get("speed_profile"), b.where("speed_profile"));
   d.path = read_path(b.child("path", true), false);
   d.gps_faults = read_gps_faults(b);

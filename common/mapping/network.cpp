@@ -21,6 +21,7 @@ Network::Network(const std::vector<KeyFrame>& frames) {
 
 int Network::append(KeyFrame frame) {
   refs_.emplace_back();
+  lru_at_.emplace_back();
   centres_.push_back(scan_centre(frame.scan));
   poses_.push_back(frame.odometry);
   travel_at_.push_back(0.0);
@@ -38,9 +39,28 @@ void Network::release_scan(int k) {
 }
 
 const registration::ReferenceScan& Network::reference(int k) const {
-  auto& ref = refs_[static_cast<std::size_t>(k)];
-  if (!ref) ref = std::make_unique<registration::ReferenceScan>(frame(k).scan);
+  const auto at = static_cast<std::size_t>(k);
+  auto& ref = refs_[at];
+  if (ref) {
+    lru_.splice(lru_.begin(), lru_, lru_at_[at]);
+    return *ref;
+  }
+  ref = std::make_unique<registration::ReferenceScan>(frame(k).scan);
+  ++references_built_;
+  lru_.push_front(k);
+  lru_at_[at] = lru_.begin();
+  while (reference_cap_ > 0 && lru_.size() > reference_cap_) {
+    refs_[static_cast<std::size_t>(lru_.back())].reset();
+    lru_.pop_back();
+  }
   return *ref;
+}
+
+void Network::release_reference(int k) {
+  const auto at = static_cast<std::size_t>(k);
+  if (!refs_[at]) return;
+  lru_.erase(lru_at_[at]);
+  refs_[at].reset();
 }
 
 void Network::add(const Link& link) {

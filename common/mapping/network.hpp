@@ -5,6 +5,8 @@
 // end (front_end.hpp) and the loop closer (loop_closer.hpp) add to it; the map builder
 // (map_builder.hpp) solves it.
 #include <Eigen/Core>
+#include <algorithm>
+#include <list>
 #include <memory>
 #include <set>
 #include <utility>
@@ -46,11 +48,22 @@ class Network {
   const std::vector<KeyFrame>& frames() const { return frames_; }
   const KeyFrame& frame(int k) const { return frames_[static_cast<std::size_t>(k)]; }
   int size() const { return static_cast<int>(frames_.size()); }
-  /// Frame k's scan ready for registration, built on first use (a kd-tree per frame
-  /// costs as much memory as the scan: frames that are never a reference never build one).
+  /// Frame k's scan ready for registration, built on first use (a reference holds a
+  /// copy of the scan and its kd-tree, about 1.8x the scan: frames that are never a
+  /// reference never build one). At most reference_cap() are held: the least recently
+  /// used goes first and is built again when it is needed (the same reference: the
+  /// results do not depend on the cap). The reference returned stays valid until the
+  /// next call of reference() for another frame.
   const registration::ReferenceScan& reference(int k) const;
   /// Frees frame k's reference once no registration will use it again.
-  void release_reference(int k) { refs_[static_cast<std::size_t>(k)].reset(); }
+  void release_reference(int k);
+  static constexpr std::size_t kDefaultReferenceCap = 512;
+  /// 0: no cap. At least 2.
+  void set_reference_cap(std::size_t cap) { reference_cap_ = cap == 0 ? 0 : std::max<std::size_t>(cap, 2); }
+  std::size_t reference_cap() const { return reference_cap_; }
+  /// References held now, and built so far (a reference built again counts again).
+  std::size_t references_held() const { return lru_.size(); }
+  std::size_t references_built() const { return references_built_; }
   /// Frees frame k's scan and reference for good (its pose, links and scan centre stay):
   /// for frames no registration will use again.
   void release_scan(int k);
@@ -102,6 +115,10 @@ class Network {
  private:
   std::vector<KeyFrame> frames_;
   mutable std::vector<std::unique_ptr<registration::ReferenceScan>> refs_;
+  mutable std::list<int> lru_;  // frames holding a reference, most recently used first
+  mutable std::vector<std::list<int>::iterator> lru_at_;  // per frame: its place in lru_ (when it holds one)
+  mutable std::size_t references_built_ = 0;
+  std::size_t reference_cap_ = kDefaultReferenceCap;
   std::vector<Eigen::Vector2d> centres_;
   std::vector<Pose2> poses_;
   std::vector<double> travel_at_;

@@ -37,6 +37,7 @@ const GpsFixModel& model_of(const GpsCondition& c, const GpsConfig& config) {
 }  // namespace
 
 bool gps_window_open(double s_m, double path_length_m, const GpsWindows& w) {
+  if (w.every_m > 0.0 && s_m >= w.every_m && std::fmod(s_m, w.every_m) <= w.window_m) return true;
   return (w.entry_m > 0.0 && s_m <= w.entry_m) || (w.exit_m > 0.0 && s_m >= path_length_m - w.exit_m);
 }
 

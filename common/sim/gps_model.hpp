@@ -39,6 +39,9 @@ struct GpsConfig {
 struct GpsWindows {
   double entry_m = 15.0;  ///< 0: none
   double exit_m = 15.0;   ///< 0: none
+  /// A long route: windows of window_m from every every_m of path on (0: none).
+  double every_m = 0.0;
+  double window_m = 20.0;
 };
 
 bool gps_window_open(double s_m, double path_length_m, const GpsWindows& windows);

@@ -12,6 +12,19 @@ namespace umbra::sim {
 namespace {
 
 using test::bits;
+TEST(GpsWindows, EveryFewKilometresOnALongRoute) {
+  GpsWindows w{20.0, 20.0};
+  w.every_m = 3000.0;
+  w.window_m = 25.0;
+  EXPECT_TRUE(gps_window_open(10.0, 10000.0, w));     // the entry
+  EXPECT_FALSE(gps_window_open(25.0, 10000.0, w));    // not a window at 0 of length 25
+  EXPECT_FALSE(gps_window_open(2999.0, 10000.0, w));
+  EXPECT_TRUE(gps_window_open(3000.0, 10000.0, w));
+  EXPECT_TRUE(gps_window_open(6025.0, 10000.0, w));
+  EXPECT_FALSE(gps_window_open(6025.5, 10000.0, w));
+  EXPECT_TRUE(gps_window_open(9990.0, 10000.0, w));   // the exit
+}
+
 TEST(GpsWindows, EntryAndExit) {
   const GpsWindows both{15.0, 15.0};
   EXPECT_TRUE(gps_window_open(0.0, 500.0, both));

@@ -4,6 +4,7 @@
     tools/simulate/make_worlds.py tunnel   > config/worlds/tunnel.yaml
     tools/simulate/make_worlds.py carpark  > config/worlds/carpark.yaml
     tools/simulate/make_worlds.py cityloop > config/worlds/cityloop.yaml
+    tools/simulate/make_worlds.py longroute [--km 10] > config/worlds/longroute.yaml
     tools/simulate/make_worlds.py street-movers --street config/worlds/street.yaml \\
         --map-gt DIR/street-map.gt.tum --loc-gt DIR/street-loc.gt.tum > config/worlds/street-movers.yaml
 
@@ -483,6 +484,93 @@ def cityloop():
     return "\n".join(out) + "\n"
 
 
+# --------------------------------------------------------------------------- long route
+
+
+ROUTE_STREET_M = 2500.0   # one long street of the serpentine
+ROUTE_SPACING_M = 250.0   # between neighbouring streets: far beyond the laser's 80 m
+ROUTE_GPS_EVERY_M = 5000.0
+
+
+def longroute(km):
+    """A long route with little revisiting: a serpentine of parallel streets
+    ROUTE_STREET_M long and ROUTE_SPACING_M apart (no street sees another's buildings),
+    joined at alternate ends, buildings, trees, hedges and parked cars along them, a GPS
+    window every ROUTE_GPS_EVERY_M of path."""
+    rng = random.Random(7001)
+    geo = Geometry()
+    length, spacing = ROUTE_STREET_M, ROUTE_SPACING_M
+    streets = max(1, int(math.ceil(km * 1000.0 / (length + spacing))))
+    waypoints = [(-40.0, 0.0)]
+    for i in range(streets):
+        y = i * spacing
+        x1 = length if i % 2 == 0 else 0.0
+        waypoints.append((x1, y))  # the street from (x0, y): the previous connector ends there
+        if i + 1 < streets:
+            waypoints.append((x1, y + spacing))
+    last = waypoints[-1]
+    waypoints[-1] = (last[0] + (40.0 if streets % 2 == 1 else -40.0), last[1])
+    geo.section("polygons", "Along every street, both sides; along each connector, its outer side.")
+    for i in range(streets):
+        y = i * spacing
+        frame = Frame((0.0, y), (length, y))
+        line_street(geo, rng, frame, 32.0, length - 32.0, sides=(1, -1), max_far=38.0)
+        if i + 1 < streets:
+            x = length if i % 2 == 0 else 0.0
+            side = -1 if i % 2 == 0 else 1  # outside the serpentine
+            connector = Frame((x, y), (x, y + spacing))
+            line_street(geo, rng, connector, 40.0, spacing - 40.0, sides=(side,), max_far=38.0)
+    path_m = streets * length + (streets - 1) * spacing
+    out = [
+        f"# longroute.yaml -- a long route with little revisiting: {streets} parallel streets of",
+        f"# {length / 1000:.1f} km, {spacing:.0f} m apart, driven one after the other as a serpentine (about",
+        f"# {path_m / 1000:.0f} km), buildings, trees, foliage and parked cars on both sides; RTK GPS at the",
+        f"# entry, every {ROUTE_GPS_EVERY_M / 1000:.0f} km (20 m windows) and at the exit. For the mapper on long",
+        "# drives (issue 11): tools/scripts/scaling.py --route-km 100 makes a longer one.",
+        "#",
+        "#   build/bin/simulate --world config/worlds/longroute.yaml --out DIR [--seed N]",
+        "#",
+        "# Frames: x east, y north, metres from `origin`.",
+        generated_by(f"longroute --km {km:g}").rstrip("\n"),
+        "",
+        "name: longroute",
+        "",
+        "# A realistic place (Xuhui, Shanghai); the streets are synthetic.",
+        "origin: {latitude_deg: 31.2060, longitude_deg: 121.4420, altitude_m: 14.0}",
+        "",
+        SENSORS.rstrip("\n"),
+        "",
+        "# The localization drive: the first street only, on another line.",
+        "drives:",
+        "  map:",
+        "    start_time_s: 100.0",
+        "    laser_rate_hz: 3.0",
+        "    gps_entry_m: 20.0",
+        "    gps_exit_m: 20.0",
+        f"    gps_every_m: {num(ROUTE_GPS_EVERY_M)}",
+        "    gps_window_m: 20.0",
+        "    speed_profile: [[0, 3.0], [40, 4.5]]",
+        "    path:",
+        f"      waypoints: {pts(waypoints)}",
+        "      corner_radius_m: 20.0",
+        "      lateral_offset_m: -1.75",
+        "      wave: {amplitude_m: 1.2, wavelength_m: 90.0, phase_deg: 0.0}",
+        "  loc:",
+        "    start_time_s: 100.0",
+        "    laser_rate_hz: 5.0",
+        "    gps_entry_m: 20.0",
+        "    gps_exit_m: 0.0",
+        "    speed_profile: [[0, 3.0], [50, 4.0]]",
+        "    path:",
+        f"      waypoints: {pts([(-40.0, 0.0), (length - 40.0, 0.0)])}",
+        "      lateral_offset_m: -1.0",
+        "      wave: {amplitude_m: 1.5, wavelength_m: 110.0, phase_deg: 90.0}",
+        "",
+    ]
+    geo.write(out)
+    return "\n".join(out) + "\n"
+
+
 # --------------------------------------------------------------------------- street movers
 
 
@@ -732,7 +820,8 @@ def street_movers(street_yaml, map_gt, loc_gt):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("world", choices=["tunnel", "carpark", "cityloop", "street-movers"])
+    ap.add_argument("world", choices=["tunnel", "carpark", "cityloop", "longroute", "street-movers"])
+    ap.add_argument("--km", type=float, default=10.0, help="length of the long route (longroute)")
     ap.add_argument("--street", help="street.yaml (street-movers)")
     ap.add_argument("--map-gt", help="street-map.gt.tum (street-movers)")
     ap.add_argument("--loc-gt", help="street-loc.gt.tum (street-movers)")
@@ -741,6 +830,8 @@ def main():
         if not (a.street and a.map_gt and a.loc_gt):
             ap.error("street-movers needs --street, --map-gt and --loc-gt")
         sys.stdout.write(street_movers(a.street, a.map_gt, a.loc_gt))
+    elif a.world == "longroute":
+        sys.stdout.write(longroute(a.km))
     else:
         sys.stdout.write({"tunnel": tunnel, "carpark": carpark, "cityloop": cityloop}[a.world]())
 
