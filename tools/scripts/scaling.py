@@ -12,6 +12,13 @@ figure that does not grow with the other programs' load.
   tools/scripts/scaling.py                       # 1.15, 3.15 and 10.15 laps
   tools/scripts/scaling.py --laps 1.15,3.15 --bin ../main/build/bin
   tools/scripts/scaling.py --km 100              # one drive of about 100 km
+  tools/scripts/scaling.py --route-km 100        # a long route with little revisiting instead
+
+--route-km maps the long route world (config/worlds/longroute.yaml, made by
+tools/simulate/make_worlds.py longroute --km K: a serpentine of streets, a GPS window
+every 5 km) instead of the city loop. Each row also gets the mapper's progress lines
+(share of the log read, frames, wall and CPU time, memory) as a memory/time curve
+(printed with --curve, kept in --json).
 
 The modified worlds and every output go to a temporary folder (--out to keep them);
 nothing generated is meant to be committed.
@@ -37,6 +44,7 @@ import time
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 WORLD = os.path.join(ROOT, "config", "worlds", "cityloop.yaml")
+MAKE_WORLDS = os.path.join(ROOT, "tools", "simulate", "make_worlds.py")
 SENSOR = os.path.join(ROOT, "config", "sensors", "simulated-lms291.yaml")
 
 
@@ -126,9 +134,33 @@ def stage_times(text):
     return {k.strip(): float(v) for k, v in re.findall(r"([A-Za-z+ ]+?) ([0-9.]+)s", m.group(1))}
 
 
+PROGRESS = re.compile(r"^mapper: .*: (\d+)% read, (\d+) frames from (\d+) scans \((\d+) in all\) after ([0-9.]+) s "
+                      r"\(CPU ([0-9.]+) s\), memory ([0-9.]+) MB \(peak ([0-9.]+) MB\)", re.M)
+
+
 def last_progress(text):
-    lines = [l for l in text.splitlines() if re.match(r"^\S[^:]*: +\d+% \(", l)]
+    lines = [l for l in text.splitlines() if re.match(r"^\S[^:]*: +\d+% \(", l) or PROGRESS.match(l)]
     return lines[-1] if lines else ""
+
+
+def progress_curve(text):
+    """The mapper's streaming progress lines: [{read_pct, frames, wall_s, cpu_s, rss_mb, peak_mb}]."""
+    return [{"read_pct": int(m.group(1)), "frames": int(m.group(4)), "wall_s": float(m.group(5)),
+             "cpu_s": float(m.group(6)), "rss_mb": float(m.group(7)), "peak_mb": float(m.group(8))}
+            for m in PROGRESS.finditer(text)]
+
+
+def curve_table(row, every=10):
+    """One line per `every` % of the log read (and the last)."""
+    lines = ["| read | frames | wall [s] | CPU [s] | memory [MB] | peak so far [MB] |", "|---|---|---|---|---|---|"]
+    last = -every
+    curve = row.get("curve", [])
+    for k, c in enumerate(curve):
+        if c["read_pct"] - last >= every or k + 1 == len(curve):
+            last = c["read_pct"]
+            lines.append("| %d %% | %d | %.0f | %.0f | %.0f | %.0f |" % (c["read_pct"], c["frames"], c["wall_s"], c["cpu_s"],
+                                                                  c["rss_mb"], c["peak_mb"]))
+    return "\n".join(lines)
 
 
 def evaluate(bin_dir, gt, origin, poses, log):
@@ -141,15 +173,21 @@ def evaluate(bin_dir, gt, origin, poses, log):
 def run_case(a, base, laps, lap_length_m, original_length_m, log):
     folder = os.path.join(a.out, "laps-%g" % laps)
     os.makedirs(folder, exist_ok=True)
-    world = os.path.join(folder, "cityloop.yaml")
-    expected = laps * lap_length_m if lap_length_m else None
+    name = "longroute" if a.route_km else "cityloop"
+    world = os.path.join(folder, name + ".yaml")
     with open(world, "w") as f:
-        f.write(world_text(base, laps, expected, original_length_m, a.original_speed_profile))
+        if a.route_km:
+            f.write(subprocess.run([sys.executable, MAKE_WORLDS, "longroute", "--km", repr(a.route_km)], check=True,
+                                   stdout=subprocess.PIPE, text=True).stdout)
+        else:
+            expected = laps * lap_length_m if lap_length_m else None
+            f.write(world_text(base, laps, expected, original_length_m, a.original_speed_profile))
     sim = simulate(a.bin, world, folder, a.seed, log)
-    prefix = os.path.join(folder, "cityloop")
+    prefix = os.path.join(folder, name)
     cmd = [os.path.join(a.bin, "mapper"), "--log", prefix + "-map.log.gz", "--out", prefix + ".map", "--poses",
            prefix + "-map-frames.csv", "--no-picture", "--config", SENSOR]
-    print("scaling.py: %g laps, %.1f km, mapping ..." % (laps, sim["path_m"] / 1000), file=sys.stderr, flush=True)
+    what = "the long route" if a.route_km else "%g laps" % laps
+    print("scaling.py: %s, %.1f km, mapping ..." % (what, sim["path_m"] / 1000), file=sys.stderr, flush=True)
     r = timed(cmd, log, timeout_s=a.timeout_min * 60 if a.timeout_min > 0 else None)
     row = dict(sim, laps=laps, wall_s=r["wall_s"], cpu_s=r["cpu_s"], peak_mb=r["peak_mb"], timed_out=r["timed_out"],
                ok=r["returncode"] == 0 and not r["timed_out"])
@@ -159,12 +197,14 @@ def run_case(a, base, laps, lap_length_m, original_length_m, log):
     row["incremental_solves"] = summary_value(err, r"(\d+) incremental solves", int)
     row["loops"] = summary_value(err, r"loops (\d+/\d+)", str)
     row["progress"] = last_progress(err)
+    row["curve"] = progress_curve(err)
     if row["ok"]:
         row["rmse_m"] = (evaluate(a.bin, prefix + "-map.gt.tum", prefix + ".origin", prefix + "-map-frames.csv", log)
                          or {}).get("rmse")
     elif not r["timed_out"]:
         row["error"] = err.strip().splitlines()[-1] if err.strip() else "exit %d" % r["returncode"]
-    print("scaling.py: %s" % json.dumps({k: v for k, v in row.items() if k != "stages"}), file=sys.stderr, flush=True)
+    print("scaling.py: %s" % json.dumps({k: v for k, v in row.items() if k not in ("stages", "curve")}), file=sys.stderr,
+          flush=True)
     return row
 
 
@@ -197,6 +237,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--laps", default="1.15,3.15,10.15", help="comma-separated laps of the map drive")
     ap.add_argument("--km", type=float, help="instead of --laps: one drive of about this many km")
+    ap.add_argument("--route-km", type=float, help="instead of the city loop: the long route world of this many km")
+    ap.add_argument("--curve", action="store_true", help="also print each run's memory/time curve")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--timeout-min", type=float, default=20.0, help="stop a mapper run after this long (0: never)")
     ap.add_argument("--bin", default=os.path.join(ROOT, "build", "bin"), help="folder of the programs")
@@ -225,15 +267,23 @@ def main():
     lap_length_m = simulate(a.bin, os.path.join(one, "cityloop.yaml"), one, a.seed, log)["path_m"]
     original_length_m = original_laps * lap_length_m
     laps_list = [round(a.km * 1000.0 / lap_length_m, 2)] if a.km else [float(v) for v in a.laps.split(",")]
+    if a.route_km:
+        laps_list = [0.0]
     rows = []
     try:
         for laps in laps_list:
             rows.append(run_case(a, base, laps, lap_length_m, original_length_m, log))
     finally:
         if rows:
-            print("City loop (seed %d), mapper pinned to one core%s:\n" %
-                  (a.seed, ", original speed profile" if a.original_speed_profile else ""))
+            if a.route_km:
+                print("Long route (seed %d, %g km), mapper pinned to one core:\n" % (a.seed, a.route_km))
+            else:
+                print("City loop (seed %d), mapper pinned to one core%s:\n" %
+                      (a.seed, ", original speed profile" if a.original_speed_profile else ""))
             print(table(rows, a.timeout_min))
+            for r in rows if a.curve else []:
+                print("\nMemory and time while streaming (%s):\n" % ("%g laps" % r["laps"] if not a.route_km else "route"))
+                print(curve_table(r))
         if a.json:
             with open(a.json, "w") as f:
                 json.dump(rows, f, indent=1)
