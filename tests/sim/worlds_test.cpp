@@ -1,7 +1,8 @@
 // The shipped worlds (config/worlds/): each loads, simulates and has the property it
 // was made for: a tunnel that leaves the along-axis position unconstrained, a car
 // park under a deck, a closed city loop driven round more than once, the street with
-// movers (static geometry and drives exactly street.yaml's) and with GPS faults.
+// movers (static geometry and drives exactly street.yaml's) and with GPS faults, a long
+// route with a GPS window every 5 km.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <cstring>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "io/world_file.hpp"
 #include "sim/drive.hpp"
@@ -164,6 +166,33 @@ TEST(Worlds, CityLoopIsClosedAndDrivenRoundMoreThanOnce) {
   EXPECT_LT(closest, 2.5);
   EXPECT_GT(c.map.stats.gps_good, 8u);
   EXPECT_GT(c.map.stats.beams.foliage_returns, 0u);
+}
+
+// The long route (issue 11, long drives): a serpentine of streets far apart, RTK GPS at
+// the entry, every 5 km of path and at the exit, none between.
+TEST(Worlds, LongRouteHasAGpsWindowEveryFiveKilometres) {
+  const Simulated& r = world("longroute");
+  expect_consistent(r.map, r.spec.map_drive);
+  expect_consistent(r.loc, r.spec.loc_drive);
+  EXPECT_FALSE(r.spec.map_drive.path.closed);
+  EXPECT_GT(r.map.stats.path_length_m, 5000.0);
+  // The path length at every good fix, in windows split by a gap of more than 100 m.
+  std::vector<double> s_at_scan(1, 0.0);
+  for (std::size_t i = 0; i + 1 < r.map.ground_truth.size(); ++i)
+    s_at_scan.push_back(s_at_scan.back() + translation_distance(r.map.ground_truth[i].pose, r.map.ground_truth[i + 1].pose));
+  std::vector<double> window_starts;
+  double last = -1e9;
+  for (const GpsFix& f : r.map.drive.gps) {
+    if (f.quality != 4) continue;
+    std::size_t i = 0;
+    while (i + 1 < r.map.ground_truth.size() && r.map.ground_truth[i + 1].timestamp_s <= f.timestamp_s) ++i;
+    if (s_at_scan[i] - last > 100.0) window_starts.push_back(s_at_scan[i]);
+    last = s_at_scan[i];
+  }
+  ASSERT_EQ(window_starts.size(), 3u);  // entry, 5 km, exit
+  EXPECT_LT(window_starts[0], 5.0);
+  EXPECT_NEAR(window_starts[1], 5000.0, 5.0);
+  EXPECT_GT(window_starts[2], r.map.stats.path_length_m - 25.0);
 }
 
 double clearance(const MoverTrack& m, const Pose2& pose, const Eigen::Vector2d& point) {
