@@ -23,7 +23,7 @@ class Builder {
         front_(config.sequential, config.odometry_noise, config.icp, config.loops.correlative,
                config.icp_covariance_scale),
         loops_(config.loops, config.dense, config.icp, config.icp_covariance_scale), feed_(feed),
-        timeline_(layout.timeline) {
+        timeline_(layout.timeline), max_revisit_scans_(layout.max_revisit_scans) {
     timeline_.offset_s.resize(static_cast<std::size_t>(drives_), 0.0);
     int last = -1;
     for (const auto& p : priors) last = std::max(last, p.frame);
@@ -39,7 +39,6 @@ class Builder {
   /// network has neither GPS nor pose priors to hold it.
   bool check_drives();
   void build_network();
-  void calibrate();
   std::size_t drop_outliers(const std::vector<double>& mahalanobis);
   /// kIncremental: while closing loops (few rounds, GPS seen so far); kRobust: the whole
   /// network with robust kernels; kFinal: inliers by least squares, with covariances.
@@ -73,7 +72,7 @@ class Builder {
   const ProgressCallback& progress_;
   FrontEnd front_;
   LoopCloser loops_;
-  double registration_scale_ = 1.0;  // variance components (calibrate())
+  double registration_scale_ = 1.0;  // variance components (covariance_calibration.hpp)
   double odometry_scale_ = 1.0;
   std::size_t gps_seen_ = 0;
   std::vector<int> map_frames_;  // ascending: the frames that hold their place (frame_budget.hpp)
@@ -102,6 +101,8 @@ class Builder {
   std::vector<Pose2> odometry_to_map_;  // per drive
   std::vector<double> own_time_s_;      // per frame: its timestamp before the timeline's shift
   bool feed_broken_ = false;
+  const std::size_t max_revisit_scans_;
+  std::size_t revisit_scans_kept_ = 0;
 };
 
 // Section 3.3, per drive: each drive's odometry aligned by its own entry window.
@@ -142,8 +143,15 @@ bool Builder::pull() {
 
 // Frames that are no map frame are never registered against again once this far behind
 // the newest one (the front end's predecessors, long links and local map): their scans go.
+// The first max_revisit_scans of them keep theirs for the self-check.
 void Builder::release_if_passed(int freed) {
-  if (freed >= 0 && role(freed) != Role::kMapFrame) network_.release_scan(freed);
+  if (freed < 0 || role(freed) == Role::kMapFrame) return;
+  if (revisit_scans_kept_ < max_revisit_scans_) {
+    ++revisit_scans_kept_;
+    network_.release_reference(freed);
+    return;
+  }
+  network_.release_scan(freed);
 }
 
 // The loop closures of frame k among the links added since `first`.
@@ -377,34 +385,13 @@ optimization::OptimizationResult Builder::solve(int node_limit, Solve mode, int 
   if (mode == Solve::kIncremental) oc.max_rounds = std::min(oc.max_rounds, 3);
   const auto t0 = Clock::now();
   optimization::OptimizationResult r = optimization::optimize(graph, oc);
+  if (final) shared_error_covariances(graph, network_.links(), oc, config_.calibration, &r);
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   if (mode == Solve::kIncremental) (first_free > 0 ? result_.local_solve_s : result_.incremental_solve_s) += seconds;
   if (r.ok())
     for (int k = 0; k < node_limit; ++k) network_.pose(k) = r.poses[static_cast<std::size_t>(k)];
   if (mode == Solve::kIncremental) ++(first_free > 0 ? result_.local_solves : result_.incremental_solves);
   return r;
-}
-
-// Robust variance component estimation: after a solve, the squared Mahalanobis distance
-// of a class of constraints should follow chi-square with 3 dof (median 2.366); the
-// class's covariances are scaled until it does.
-void Builder::calibrate() {
-  constexpr double kMedianChi2Dof3 = 2.3660;
-  const auto& links = network_.links();
-  for (int round = 0; round < config_.calibration_rounds; ++round) {
-    const optimization::OptimizationResult r = solve(network_.size(), Solve::kRobust);
-    if (!r.ok()) return;
-    std::vector<double> reg;
-    for (std::size_t k = 0; k < links.size() && k < r.mahalanobis.relative.size(); ++k)
-      if (links[k].kind != NetworkEdge::Kind::kOdometry)
-        reg.push_back(r.mahalanobis.relative[k] * r.mahalanobis.relative[k]);
-    // Only registration: odometry errors are systematic (scale, turn bias), so its
-    // residuals say little about its variance; the front end measured its spread.
-    if (reg.empty()) return;
-    const double f_reg = median(std::move(reg)) / kMedianChi2Dof3;
-    registration_scale_ *= f_reg;
-    if (std::abs(f_reg - 1.0) < 0.1) return;
-  }
 }
 
 std::size_t Builder::drop_outliers(const std::vector<double>& mahalanobis) {
@@ -452,6 +439,13 @@ void Builder::select_map_frames() {
     result_.frames.back().timestamp_s = own_time_s_[k];
     if (k < initial.size()) result_.initial_poses.push_back(initial[k]);
     if (k < covariances.size()) result_.covariances.push_back(covariances[k]);
+  }
+  for (int k = 0; k < network_.size(); ++k) {
+    if (role(k) == Role::kMapFrame || network_.frame(k).scan.empty()) continue;  // no map frame, scan kept
+    result_.revisit_frames.push_back(static_cast<std::size_t>(k));
+    result_.revisit_poses.push_back(network_.pose(k));
+    result_.revisit_keyframes.push_back(network_.take_frame(k));
+    result_.revisit_keyframes.back().timestamp_s = own_time_s_[static_cast<std::size_t>(k)];
   }
   for (const auto& l : network_.links()) {
     const int a = slot[static_cast<std::size_t>(l.from)], b = slot[static_cast<std::size_t>(l.to)];
@@ -508,7 +502,7 @@ MappingResult Builder::run() {
   time_stage("dense overlap", t0);
 
   t0 = Clock::now();
-  if (config_.calibrate_covariances) calibrate();
+  calibrate_registration(network_.links(), config_.calibration, &registration_scale_, [&] { return solve(n, Solve::kRobust); });
   result_.registration_scale = registration_scale_ * config_.icp_covariance_scale;
   result_.odometry_scale = odometry_scale_;
   // The robust solve finds the registration constraints the network contradicts; they

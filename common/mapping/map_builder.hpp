@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "filter/motion_model.hpp"
+#include "mapping/covariance_calibration.hpp"
 #include "mapping/gps_anchor.hpp"
 #include "mapping/drives.hpp"
 #include "mapping/frame_budget.hpp"
@@ -45,11 +46,9 @@ struct MappingConfig {
   optimization::OptimizerConfig optimizer;
   double robust_scale = 3.0;      ///< Cauchy kernel on registration constraints (Mahalanobis)
   double max_mahalanobis = 4.0;   ///< registration constraints beyond this after the solve are dropped
-  /// Rescale the registration and odometry covariances so that their residuals after
-  /// the solve match their claimed uncertainty (robust variance component estimation:
-  /// median squared Mahalanobis distance = median of chi-square with 3 dof).
-  bool calibrate_covariances = true;
-  int calibration_rounds = 3;
+  /// The registration covariances' level from their residuals, and the registrations of
+  /// one scan fused as correlated (covariance_calibration.hpp).
+  CovarianceCalibrationConfig calibration;
   bool odometry_constraints = true;    ///< keep consecutive frames tied where registration fails
   /// Frames with a pose prior (an earlier map's, mapper --update): their stored poses as
   /// odometry constraints between consecutive frames.
@@ -74,6 +73,9 @@ class FrameFeed {
 struct StreamLayout {
   int drives = 1;
   DriveTimeline timeline;
+  /// Revisits (frames that are no map frame) whose scans are kept for the self-check;
+  /// the scans of later ones are freed once the front end has passed them.
+  std::size_t max_revisit_scans = 5000;
 };
 
 /// Progress of a long stage: (stage name, done, total).
@@ -123,6 +125,13 @@ struct MappingResult {
   std::vector<StageTime> times;
   std::vector<GpsAlignment> drive_alignments;  ///< per drive, of its first GPS window
   DriveParts drive_parts;  ///< several drives: which the registration links join
+  /// The input frames that only revisited (ascending) and their final poses: the self-check
+  /// compares them with the map frames of their place (mapping/self_check.hpp). Only the
+  /// first StreamLayout::max_revisit_scans revisits keep their scans for it (the others
+  /// are freed as the build passes them): those, with their frames (scans, own timestamps).
+  std::vector<std::size_t> revisit_frames;
+  std::vector<Pose2> revisit_poses;
+  std::vector<KeyFrame> revisit_keyframes;
 };
 
 /// The map frames among `frames` (MappingResult::map_frames).

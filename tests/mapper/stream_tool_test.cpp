@@ -1,7 +1,7 @@
 // mapper streams a log file into the map builder (issue 11, item 4): the map is the one
 // it builds from the same log read into memory first (standard input is read that way),
-// the frames that are no map frame are freed during the build (the summary says how
-// many), and it reports its progress (share of the log read, frames, memory) unless
+// the summary says how many frames that are no map frame freed their scans or kept them
+// for the self-check, and it reports its progress (share of the log read, frames, memory) unless
 // --quiet. The synthetic city block driven twice round: the second lap revisits.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -93,7 +93,7 @@ class StreamedMapper : public ::testing::Test {
 };
 fs::path StreamedMapper::dir_;
 
-TEST_F(StreamedMapper, MakesTheMapOfTheLogInMemoryAndFreesTheFramesNotKept) {
+TEST_F(StreamedMapper, MakesTheMapOfTheLogInMemoryAndSaysWhatItFreed) {
   std::string streamed_err, memory_err;
   ASSERT_EQ(run(kBin + "/mapper --no-picture --log " + p("laps.log") + " --out " + p("s.map") + " --poses " +
                     p("s.csv"),
@@ -117,10 +117,14 @@ TEST_F(StreamedMapper, MakesTheMapOfTheLogInMemoryAndFreesTheFramesNotKept) {
   EXPECT_NE(streamed_err.find("GPS fixes accepted in"), std::string::npos) << streamed_err;
   EXPECT_TRUE(std::regex_search(streamed_err, std::regex("laps.log: 100% read, \\d+ frames from \\d+ scans .* after \\d+ s \\(CPU \\d+ s\\), memory \\d+ MB")))
       << streamed_err;
+  // Fewer revisits than the self-check keeps (StreamLayout::max_revisit_scans): none freed,
+  // the second lap's frames kept for the self-check (mapping/streamed_build_test.cpp frees).
   std::smatch freed;
-  ASSERT_TRUE(std::regex_search(streamed_err, freed, std::regex("memory +(\\d+) frames that are no map frame freed")))
+  ASSERT_TRUE(std::regex_search(streamed_err, freed,
+                                std::regex("memory +(\\d+) frames that are no map frame freed .*, (\\d+) kept theirs")))
       << streamed_err;
-  EXPECT_GT(std::stoi(freed[1]), 50);  // most of the second lap
+  EXPECT_EQ(std::stoi(freed[1]), 0);
+  EXPECT_GT(std::stoi(freed[2]), 50);  // most of the second lap
   EXPECT_EQ(memory_err.find("% read"), std::string::npos);  // --quiet, and standard input has no share
 }
 

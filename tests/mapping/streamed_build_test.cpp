@@ -82,13 +82,23 @@ void expect_same_map(const MappingResult& a, const MappingResult& b) {
   EXPECT_EQ(a.ghosts, b.ghosts);
 }
 
-// One build of each kind (they take a while): the same map, and what the streamed one freed.
+// One build of each kind (they take a while): the same map, and what the streamed one freed
+// (keeping no revisit's scan for the self-check).
 TEST(StreamedBuild, GivesTheMapOfTheFramesInMemoryAndFreesTheFramesNotKept) {
   const Drive d = make_drive(17, 0, 100000);
   const MappingResult in_memory = build_map(d.frames, d.gps, MappingConfig{});
   CountingFeed feed(d.frames);
-  const MappingResult r = build_map(feed, d.gps, {}, StreamLayout{}, MappingConfig{});
+  StreamLayout layout;
+  layout.max_revisit_scans = 0;  // none kept for the self-check
+  const MappingResult r = build_map(feed, d.gps, {}, layout, MappingConfig{});
   expect_same_map(in_memory, r);
+  // The in-memory build kept every revisit's scan (fewer than 5000) for the self-check.
+  ASSERT_EQ(in_memory.revisit_keyframes.size(), in_memory.revisits);
+  ASSERT_EQ(in_memory.revisit_frames.size(), in_memory.revisits);
+  for (std::size_t s = 0; s < in_memory.revisits; ++s)
+    EXPECT_EQ(in_memory.revisit_keyframes[s].scan.points, d.frames[in_memory.revisit_frames[s]].scan.points);
+  EXPECT_EQ(in_memory.scans_released, 0u);
+  EXPECT_TRUE(r.revisit_keyframes.empty());
   EXPECT_EQ(feed.calls, d.frames.size() + 1);  // every frame once, then the end
   ASSERT_GT(r.revisits, d.frames.size() / 4);
   // Every frame that is no map frame gave its scan back, and only those.
