@@ -78,6 +78,10 @@ std::string format_summary(const CollectedDrive& d, const mapping::MappingResult
               c.front_end_s, c.loop_closing_s, c.full_steps, c.following_s, r->followed, c.follow_attempts,
               c.global_solves_s, c.whole_for_news + c.whole_for_large + c.whole_for_gps, c.whole_for_news,
               c.whole_for_large, c.whole_for_gps, c.local_solves_s, c.large_made_local);
+  s += format("  memory     %zu frames that are no map frame freed their scans once registered (%.1f MB), %zu kept "
+              "theirs for the self-check\n",
+              r->scans_released, static_cast<double>(r->scan_bytes_released) / (1024.0 * 1024.0),
+              r->revisit_keyframes.size());
   s += format("  network    sequential %zu/%zu, loops %zu/%zu, dense %zu/%zu (kept/tried); %zu registration constraints "
            "dropped as outliers after the solve\n",
            r->sequential.kept, r->sequential.tried, r->loops.kept, r->loops.tried, r->dense.kept, r->dense.tried,
