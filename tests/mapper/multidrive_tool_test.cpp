@@ -9,14 +9,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "geo/local_frame.hpp"
-#include "io/carmen_writer.hpp"
 #include "io/map_file.hpp"
+#include "mapper/block_drive_log.hpp"
 #include "support/synthetic_world.hpp"
 
 namespace umbra {
@@ -24,7 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 const std::string kBin = UMBRA_BIN_DIR;
-const GeodeticPoint kOrigin{31.2060, 121.4420, 14.0};
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
@@ -41,41 +38,15 @@ struct Exit {
 /// A drive once round the block and 50 m again, 1 m per scan; odometry with a scale
 /// error in its own frame; RTK fixes over the first and last 12 m when `gps`.
 void write_log(const fs::path& path, unsigned seed, double scale, const Pose2& odometry_start, bool gps) {
-  const testing::World world = testing::city_block_world();
-  const std::vector<Pose2> laps = testing::two_laps_around_the_block();
-  const std::vector<Pose2> truth(laps.begin(), laps.begin() + 230);
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> n(0.0, 1.0);
-  testing::LaserSpec laser;
-  laser.range_noise_m = 0.01;
-  const geo::LocalFrame frame(kOrigin);
-  Drive d;
-  Pose2 odometry = odometry_start;
-  for (std::size_t k = 0; k < truth.size(); ++k) {
-    if (k > 0) {
-      const Pose2 step = truth[k - 1].between(truth[k]);
-      odometry = odometry * Pose2(scale * step.x + 0.005 * n(rng), scale * step.y + 0.005 * n(rng),
-                                  step.heading + 0.001 * n(rng));
-    }
-    const double t = 100.0 + static_cast<double>(k);
-    LaserScan scan = testing::make_scan(world, truth[k], laser, seed * 1000u + static_cast<unsigned>(k));
-    scan.timestamp_s = t;
-    d.scans.push_back(scan);
-    OdometryReading o;
-    o.timestamp_s = t;
-    o.pose = odometry;
-    d.odometry.push_back(o);
-    if (gps && (k < 12 || k + 12 >= truth.size())) {
-      GpsFix f;
-      f.timestamp_s = t;
-      f.utc_s = t;
-      const GeodeticPoint g = frame.to_geodetic(Eigen::Vector2d(truth[k].translation() + 0.02 * Eigen::Vector2d(n(rng), n(rng))));
-      f.latitude_deg = g.latitude_deg, f.longitude_deg = g.longitude_deg, f.altitude_m = kOrigin.altitude_m;
-      f.quality = 4, f.satellites = 12, f.hdop = 0.8;
-      d.gps.push_back(f);
-    }
-  }
-  io::write_drive(path.string(), d, "synthetic city block drive", 6);
+  testing::BlockDriveLog spec;
+  spec.poses = 230;
+  spec.noise_seed = seed;
+  spec.scan_seed = seed * 1000u;
+  spec.odometry_scale = scale;
+  spec.odometry_start = odometry_start;
+  spec.gps = gps;
+  spec.comment = "synthetic city block drive";
+  testing::write_block_drive_log(path, spec);
 }
 
 class MultiDrive : public ::testing::Test {

@@ -10,14 +10,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <regex>
 #include <sstream>
 #include <string>
 
-#include "geo/local_frame.hpp"
-#include "io/carmen_writer.hpp"
 #include "io/map_file.hpp"
+#include "mapper/block_drive_log.hpp"
 #include "support/synthetic_world.hpp"
 
 namespace umbra {
@@ -25,7 +23,6 @@ namespace {
 
 namespace fs = std::filesystem;
 const std::string kBin = UMBRA_BIN_DIR;
-const GeodeticPoint kOrigin{31.2060, 121.4420, 14.0};
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
@@ -37,40 +34,9 @@ std::string slurp(const fs::path& p) {
 /// Twice round the block, 1 m per scan, odometry 2 % long, RTK fixes over the first and
 /// last 12 m.
 void write_log(const fs::path& path) {
-  const testing::World world = testing::city_block_world();
-  const std::vector<Pose2> truth = testing::two_laps_around_the_block();
-  std::mt19937 rng(23);
-  std::normal_distribution<double> n(0.0, 1.0);
-  testing::LaserSpec laser;
-  laser.range_noise_m = 0.01;
-  const geo::LocalFrame frame(kOrigin);
-  Drive d;
-  Pose2 odometry;
-  for (std::size_t k = 0; k < truth.size(); ++k) {
-    if (k > 0) {
-      const Pose2 step = truth[k - 1].between(truth[k]);
-      odometry = odometry * Pose2(1.02 * step.x + 0.005 * n(rng), 1.02 * step.y + 0.005 * n(rng),
-                                  step.heading + 0.001 * n(rng));
-    }
-    const double t = 100.0 + static_cast<double>(k);
-    LaserScan scan = testing::make_scan(world, truth[k], laser, 5000u + static_cast<unsigned>(k));
-    scan.timestamp_s = t;
-    d.scans.push_back(scan);
-    OdometryReading o;
-    o.timestamp_s = t;
-    o.pose = odometry;
-    d.odometry.push_back(o);
-    if (k < 12 || k + 12 >= truth.size()) {
-      GpsFix f;
-      f.timestamp_s = t;
-      f.utc_s = t;
-      const GeodeticPoint g = frame.to_geodetic(Eigen::Vector2d(truth[k].translation() + 0.02 * Eigen::Vector2d(n(rng), n(rng))));
-      f.latitude_deg = g.latitude_deg, f.longitude_deg = g.longitude_deg, f.altitude_m = kOrigin.altitude_m;
-      f.quality = 4, f.satellites = 12, f.hdop = 0.8;
-      d.gps.push_back(f);
-    }
-  }
-  io::write_drive(path.string(), d, "synthetic city block, two laps", 6);
+  testing::BlockDriveLog spec;
+  spec.comment = "synthetic city block, two laps";
+  testing::write_block_drive_log(path, spec);
 }
 
 class StreamedMapper : public ::testing::Test {
