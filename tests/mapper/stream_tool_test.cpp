@@ -7,10 +7,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 
@@ -23,6 +23,16 @@ namespace {
 
 namespace fs = std::filesystem;
 const std::string kBin = UMBRA_BIN_DIR;
+
+/// The line of `text` that contains `part` (empty when none). No std::regex: it trips
+/// GCC 12's -Wmaybe-uninitialized under the sanitizers.
+std::string line_with(const std::string& text, const std::string& part) {
+  const std::size_t at = text.find(part);
+  if (at == std::string::npos) return {};
+  const std::size_t begin = text.rfind('\n', at), end = text.find('\n', at);
+  return text.substr(begin == std::string::npos ? 0 : begin + 1, end == std::string::npos ? std::string::npos
+                                                                                            : end - (begin == std::string::npos ? 0 : begin + 1));
+}
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
@@ -81,16 +91,27 @@ TEST_F(StreamedMapper, MakesTheMapOfTheLogInMemoryAndSaysWhatItFreed) {
   }
   // The first pass, the progress (not --quiet), and the frames freed.
   EXPECT_NE(streamed_err.find("GPS fixes accepted in"), std::string::npos) << streamed_err;
-  EXPECT_TRUE(std::regex_search(streamed_err, std::regex("laps.log: 100% read, \\d+ frames from \\d+ scans .* after \\d+ s \\(CPU \\d+ s\\), memory \\d+ MB")))
+  const std::string progress = line_with(streamed_err, "laps.log: 100% read, ");
+  ASSERT_FALSE(progress.empty()) << streamed_err;
+  int frames = 0, scans = 0;
+  ASSERT_EQ(std::sscanf(progress.c_str() + progress.find("100% read, "), "100%% read, %d frames from %d scans", &frames,
+                        &scans), 2)
       << streamed_err;
+  EXPECT_GT(frames, 0);
+  EXPECT_GE(scans, frames);
+  for (const char* part : {" after ", " s (CPU ", " s), memory ", " MB"})
+    EXPECT_NE(progress.find(part), std::string::npos) << part << " in " << progress;
   // Fewer revisits than the self-check keeps (StreamLayout::max_revisit_scans): none freed,
   // the second lap's frames kept for the self-check (mapping/streamed_build_test.cpp frees).
-  std::smatch freed;
-  ASSERT_TRUE(std::regex_search(streamed_err, freed,
-                                std::regex("memory +(\\d+) frames that are no map frame freed .*, (\\d+) kept theirs")))
-      << streamed_err;
-  EXPECT_EQ(std::stoi(freed[1]), 0);
-  EXPECT_GT(std::stoi(freed[2]), 50);  // most of the second lap
+  const std::string memory = line_with(streamed_err, "frames that are no map frame freed");
+  ASSERT_FALSE(memory.empty()) << streamed_err;
+  int freed = -1, kept = -1;
+  ASSERT_EQ(std::sscanf(memory.c_str(), " memory %d frames that are no map frame freed", &freed), 1) << memory;
+  const std::size_t comma = memory.rfind(", ", memory.find(" kept theirs"));
+  ASSERT_NE(comma, std::string::npos) << memory;
+  ASSERT_EQ(std::sscanf(memory.c_str() + comma, ", %d kept theirs", &kept), 1) << memory;
+  EXPECT_EQ(freed, 0);
+  EXPECT_GT(kept, 50);  // most of the second lap
   EXPECT_EQ(memory_err.find("% read"), std::string::npos);  // --quiet, and standard input has no share
 }
 
