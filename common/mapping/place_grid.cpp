@@ -1,6 +1,7 @@
 #include "mapping/place_grid.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <utility>
 
@@ -9,7 +10,11 @@
 namespace umbra::mapping {
 namespace {
 
-std::int64_t pack(std::int64_t cx, std::int64_t cy) { return (cx << 32) ^ (cy & 0xffffffffLL); }
+// In unsigned arithmetic: shifting a negative cell index is undefined behaviour.
+std::int64_t pack(std::int64_t cx, std::int64_t cy) {
+  const std::uint64_t key = (static_cast<std::uint64_t>(cx) << 32) ^ (static_cast<std::uint64_t>(cy) & 0xffffffffULL);
+  return static_cast<std::int64_t>(key);
+}
 
 }  // namespace
 
