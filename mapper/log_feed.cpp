@@ -4,11 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <ctime>
 #include <fstream>
 #include <limits>
 #include <sstream>
 
+#include "core/cpu_time.hpp"
 #include "io/error.hpp"
 
 namespace umbra::mapper {
@@ -123,7 +123,7 @@ void LogFeed::report(bool force) {
   const double share = reader_->fraction_read();
   const MemoryUse m = memory_use();
   const double wall_s = std::chrono::duration<double>(now - start_).count();
-  const double cpu_s = static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+  const double cpu_s = process_cpu_s();
   const std::string read = share >= 0.0 ? std::to_string(static_cast<int>(std::floor(100.0 * share))) + "% read, " : "";
   std::fprintf(stderr,
                "mapper: %s: %s%zu frames from %llu scans (%zu in all) after %.0f s (CPU %.0f s), memory %.0f MB "

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <deque>
 #include <limits>
 #include <utility>
 
 #include "core/angles.hpp"
+#include "core/cpu_time.hpp"
 #include "core/order_statistics.hpp"
 #include "mapping/drives.hpp"
 
@@ -16,22 +16,6 @@ namespace umbra::mapping {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// Process CPU time, s.
-double cpu_s() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
-
-// Adds the CPU time of its scope to *total.
-class CpuTimer {
- public:
-  explicit CpuTimer(double* total) : total_(total), start_(cpu_s()) {}
-  ~CpuTimer() { *total_ += cpu_s() - start_; }
-  CpuTimer(const CpuTimer&) = delete;
-  CpuTimer& operator=(const CpuTimer&) = delete;
-
- private:
-  double* total_;
-  double start_;
-};
 
 class Builder {
  public:
@@ -550,14 +534,14 @@ bool Builder::gps_between(int first, int last) const {
 }
 
 optimization::OptimizationResult Builder::solve(int node_limit, Solve mode, int first_free) {
-  const double c0 = cpu_s();
+  const double c0 = process_cpu_s();
   if (mode == Solve::kIncremental && first_free > 0 && !gps_between(first_free, node_limit - 1)) {
     const auto t0 = Clock::now();
     optimization::OptimizationResult r = solve_local(node_limit, first_free);
     result_.local_solve_s += std::chrono::duration<double>(Clock::now() - t0).count();
     if (r.ok()) grid_.rebuild(map_frames_, network_.poses());
     ++result_.local_solves;
-    result_.costs.local_solves_s += cpu_s() - c0;
+    result_.costs.local_solves_s += process_cpu_s() - c0;
     return r;
   }
   const bool final = mode == Solve::kFinal;
@@ -600,7 +584,7 @@ optimization::OptimizationResult Builder::solve(int node_limit, Solve mode, int 
     if (!final) grid_.rebuild(map_frames_, network_.poses());  // the map frames moved
   }
   if (mode == Solve::kIncremental) ++(first_free > 0 ? result_.local_solves : result_.incremental_solves);
-  if (mode == Solve::kIncremental) (first_free > 0 ? result_.costs.local_solves_s : result_.costs.global_solves_s) += cpu_s() - c0;
+  if (mode == Solve::kIncremental) (first_free > 0 ? result_.costs.local_solves_s : result_.costs.global_solves_s) += process_cpu_s() - c0;
   return r;
 }
 

@@ -2,12 +2,11 @@
 // solve V = (G^T C^-1 G)^-1 G^T C^-1 D, update X_i = X^_i + H_i^-1 V_i, repeat.
 #include "optimization/lu_milios.hpp"
 
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 
+#include "core/cpu_time.hpp"
 #include "optimization/gauge.hpp"
 
 namespace umbra::optimization {
@@ -16,26 +15,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-/// CPU time of the process, s (OptimizationTimes).
-double cpu_now_s() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-/// Adds the CPU time from construction to destruction to `*sum`.
-class CpuTimer {
- public:
-  explicit CpuTimer(double* sum) : sum_(sum), start_(cpu_now_s()) {}
-  ~CpuTimer() { *sum_ += cpu_now_s() - start_; }
-  CpuTimer(const CpuTimer&) = delete;
-  CpuTimer& operator=(const CpuTimer&) = delete;
-
- private:
-  double* sum_;
-  double start_;
-};
 
 OptimizationStatus from_gauge(GaugeStatus s) {
   switch (s) {
@@ -216,7 +195,7 @@ FactorReport new_ordering(const SymmetricBlockMatrix& natural, const SolverOptio
 /// optimize() with the state of earlier calls (empty: none); replaces the state when its
 /// analysis cannot be reused.
 OptimizationResult optimize_with(const PoseGraph& graph, const OptimizerConfig& config, SolverState* state) {
-  const double cpu_start = cpu_now_s();
+  const double cpu_start = process_cpu_s();
   OptimizationResult result;
   result.poses = graph.initial_poses;
   if (std::string why = validate(graph); !why.empty()) {
@@ -237,7 +216,7 @@ OptimizationResult optimize_with(const PoseGraph& graph, const OptimizerConfig& 
     equations = std::make_unique<NormalEquations>(graph, block_of_node);
     result.converged = true;
     if (config.compute_covariances) result.covariances.assign(graph.initial_poses.size(), Eigen::Matrix3d::Zero());
-    result.times.setup_s = cpu_now_s() - cpu_start;
+    result.times.setup_s = process_cpu_s() - cpu_start;
   } else {
     const SolverOptions options{config.cholesky, config.ordering};
     bool reuse = false;
@@ -259,14 +238,14 @@ OptimizationResult optimize_with(const PoseGraph& graph, const OptimizerConfig& 
       }
       equations = std::make_unique<NormalEquations>(graph, renumber(block_of_node, state->position_of_block));
     }
-    result.times.setup_s = cpu_now_s() - cpu_start - result.times.analyze_s;
+    result.times.setup_s = process_cpu_s() - cpu_start - result.times.analyze_s;
     Optimizer(config, equations.get(), state->solver.get(), reuse, &result).run();
   }
   {
     const CpuTimer timer(&result.times.evaluate_s);
     equations->evaluate(result.poses, &result.mahalanobis);
   }
-  result.times.total_s = cpu_now_s() - cpu_start;
+  result.times.total_s = process_cpu_s() - cpu_start;
   return result;
 }
 
