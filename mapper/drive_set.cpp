@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "geo/local_frame.hpp"
 
@@ -13,6 +14,12 @@ bool same_origin(const GeodeticPoint& a, const GeodeticPoint& b) {
 }
 
 }  // namespace
+
+void add_log_drive(DriveSet* set, CollectedDrive&& drive, const std::string& log) {
+  if (set->drives() > 0 && drive.mounting.laser_in_robot.translation() != set->mounting.laser_in_robot.translation())
+    std::fprintf(stderr, "mapper: note: %s has another laser mounting; the map keeps the first drive's\n", log.c_str());
+  add_drive(set, std::move(drive), log);
+}
 
 void add_drive(DriveSet* set, CollectedDrive&& drive, const std::string& label) {
   const int d = set->drives();

@@ -34,6 +34,10 @@ struct DriveSet {
 /// fixes move into the set's east/north frame (unchanged when it sets the origin).
 void add_drive(DriveSet* set, CollectedDrive&& drive, const std::string& label);
 
+/// add_drive for a log's drive, with a note on stderr when its laser mounting is not the
+/// set's (the map keeps the first drive's).
+void add_log_drive(DriveSet* set, CollectedDrive&& drive, const std::string& log);
+
 /// The statistics of every log read, summed, for the summary.
 CollectedDrive totals(const DriveSet& set);
 

@@ -1,6 +1,7 @@
 #include "mapper/frame_collector.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <variant>
 
 #include "geo/local_frame.hpp"
@@ -89,6 +90,16 @@ void DriveReader::finish() {
   drive_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   if (drive_.log.scans() == 0)
     throw ParseError(path_, 0, "", "the log contains no laser scans (FLASER, ROBOTLASER1 or LaserScan)");
+}
+
+void report_log_read(const std::string& log_path, const CollectedDrive& drive) {
+  std::fprintf(stderr, "mapper: %s: %zu map frames from %llu scans, %llu of %llu GPS fixes accepted (%.2f s)\n",
+               log_path.c_str(), drive.frame_count, static_cast<unsigned long long>(drive.scans),
+               static_cast<unsigned long long>(drive.fixes_accepted), static_cast<unsigned long long>(drive.fixes),
+               drive.seconds);
+  if (drive.frame_count < 2)
+    throw ParseError(log_path, 0, "", "only " + std::to_string(drive.frame_count) +
+                                          " usable map frames (need 2): too few scans with enough points");
 }
 
 CollectedDrive collect_frames(const std::string& log_path, const MapperConfig& config,

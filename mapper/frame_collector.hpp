@@ -83,6 +83,10 @@ class DriveReader {
 CollectedDrive collect_frames(const std::string& log_path, const MapperConfig& config,
                               const io::LogOptions& log_options);
 
+/// Prints the line of a log read in full (its map frames, scans and fixes) and stops with
+/// ParseError when it gave fewer than 2 map frames.
+void report_log_read(const std::string& log_path, const CollectedDrive& drive);
+
 /// The GPS fixes (and statistics) of a log without preprocessing its scans: the first
 /// pass of a streamed mapping, whose GPS windows must be known before the first frame.
 CollectedDrive collect_fixes(const std::string& log_path, const MapperConfig& config,

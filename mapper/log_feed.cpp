@@ -9,7 +9,6 @@
 #include <sstream>
 
 #include "core/cpu_time.hpp"
-#include "io/error.hpp"
 
 namespace umbra::mapper {
 
@@ -30,10 +29,7 @@ MemoryUse memory_use() {
 
 void add_log_fixes(DriveSet* set, const std::string& log, const MapperConfig& config,
                    const io::LogOptions& log_options) {
-  CollectedDrive fixes = collect_fixes(log, config, log_options);
-  if (set->drives() > 0 && fixes.mounting.laser_in_robot.translation() != set->mounting.laser_in_robot.translation())
-    std::fprintf(stderr, "mapper: note: %s has another laser mounting; the map keeps the first drive's\n", log.c_str());
-  add_drive(set, std::move(fixes), log);
+  add_log_drive(set, collect_fixes(log, config, log_options), log);
 }
 
 mapping::StreamLayout stream_layout(const DriveSet& set, const mapping::GpsAnchorConfig& config) {
@@ -96,13 +92,7 @@ void LogFeed::end_of_log() {
   CollectedDrive& read = reader_->drive();
   const std::string& log = logs_[log_];
   report(true);
-  std::fprintf(stderr, "mapper: %s: %zu map frames from %llu scans, %llu of %llu GPS fixes accepted (%.2f s)\n",
-               log.c_str(), read.frame_count, static_cast<unsigned long long>(read.scans),
-               static_cast<unsigned long long>(read.fixes_accepted), static_cast<unsigned long long>(read.fixes),
-               read.seconds);
-  if (read.frame_count < 2)
-    throw ParseError(log, 0, "", "only " + std::to_string(read.frame_count) +
-                                     " usable map frames (need 2): too few scans with enough points");
+  report_log_read(log, read);
   CollectedDrive& kept = set_->logs[log_];
   if (read.fixes_accepted != kept.fixes_accepted)
     throw std::runtime_error(log + ": the second pass read " + std::to_string(read.fixes_accepted) +

@@ -152,16 +152,8 @@ DriveSet read_drives(const Args& a, const MapperConfig& config) {
   }
   for (const std::string& log : a.logs) {
     CollectedDrive drive = collect_frames(log, config, log_options);
-    std::fprintf(stderr, "mapper: %s: %zu map frames from %llu scans, %llu of %llu GPS fixes accepted (%.2f s)\n",
-                 log.c_str(), drive.frames.size(), static_cast<unsigned long long>(drive.scans),
-                 static_cast<unsigned long long>(drive.fixes_accepted), static_cast<unsigned long long>(drive.fixes),
-                 drive.seconds);
-    if (drive.frames.size() < 2)
-      throw ParseError(log, 0, "", "only " + std::to_string(drive.frames.size()) +
-                                       " usable map frames (need 2): too few scans with enough points");
-    if (set.drives() > 0 && drive.mounting.laser_in_robot.translation() != set.mounting.laser_in_robot.translation())
-      std::fprintf(stderr, "mapper: note: %s has another laser mounting; the map keeps the first drive's\n", log.c_str());
-    add_drive(&set, std::move(drive), log);
+    report_log_read(log, drive);
+    add_log_drive(&set, std::move(drive), log);
   }
   return set;
 }
