@@ -6,14 +6,23 @@
 
 namespace umbra::mapping {
 
-bool is_revisit(const std::vector<Link>& closures, const FrameBudgetConfig& config) {
-  if (!config.enabled) return false;
+namespace {
+
+// The map frame of the first closure placing frame k within the budget's radius and
+// heading of it, -1 when none.
+int revisiting_closure(const std::vector<Link>& closures, const FrameBudgetConfig& config) {
   const double max_heading_rad = deg_to_rad(config.heading_deg);
-  for (const auto& l : closures) {
-    const double d = std::hypot(l.measurement.x, l.measurement.y);
-    if (d <= config.radius_m && std::abs(wrap_angle(l.measurement.heading)) <= max_heading_rad) return true;
-  }
-  return false;
+  for (const auto& l : closures)
+    if (std::hypot(l.measurement.x, l.measurement.y) <= config.radius_m &&
+        std::abs(wrap_angle(l.measurement.heading)) <= max_heading_rad)
+      return l.from;
+  return -1;
+}
+
+}  // namespace
+
+bool is_revisit(const std::vector<Link>& closures, const FrameBudgetConfig& config) {
+  return config.enabled && revisiting_closure(closures, config) >= 0;
 }
 
 int revisited_place(const Network& network, const PlaceGrid& grid, int k, const std::vector<Link>& closures,
@@ -26,12 +35,7 @@ int revisited_place(const Network& network, const PlaceGrid& grid, int k, const 
     const int near = grid.nearest(pose, config.radius_m, deg_to_rad(config.heading_deg), network.poses(), last_frame);
     if (near >= 0) return near;
   }
-  const double max_heading_rad = deg_to_rad(config.heading_deg);
-  for (const auto& l : closures)
-    if (std::hypot(l.measurement.x, l.measurement.y) <= config.radius_m &&
-        std::abs(wrap_angle(l.measurement.heading)) <= max_heading_rad)
-      return l.from;
-  return -1;
+  return revisiting_closure(closures, config);
 }
 
 bool pose_from_closures(const Network& network, const std::vector<Link>& closures, Pose2* pose) {

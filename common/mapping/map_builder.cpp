@@ -50,6 +50,7 @@ class Builder {
   /// Nodes below `first_free` are held where they are.
   optimization::OptimizationResult solve(int node_limit, Solve mode, int first_free = 0);
   optimization::OptimizationResult solve_local(int node_limit, int first_free);
+  void count_incremental_solve(bool local, double wall_s, double cpu_s);
   bool gps_between(int first, int last) const;  // a fix near frames [first, last] in time
   void report(const std::string& stage, std::size_t done, std::size_t total) const {
     if (progress_) progress_(stage, done, total);
@@ -234,8 +235,8 @@ void Builder::build_network() {
       if (gps_[w.begin].timestamp_s <= network_.frame(k).timestamp_s) ++seen;
     bool window = false;
     if (seen > gps_seen_) window = seen > 1, gps_seen_ = seen;
-    if (resolve || window) ++(window ? result_.costs.whole_for_gps : result_.costs.whole_for_large);
     if (resolve || window) {
+      ++(window ? result_.costs.whole_for_gps : result_.costs.whole_for_large);
       solve(k + 1, Solve::kIncremental);
       loops_.reset();
     }
@@ -404,12 +405,11 @@ void Builder::count_visit(int k, int place, const std::vector<Link>& closures) {
   }
 }
 
-// The frames within budget.gps_lead_m of odometry path before a GPS window of their drive:
-// no ghosts there, so that the chain of frames carries the window's correction back onto
-// the map (a window reached through ghosts holds only the place it is in).
-// Frame k lies within gps_lead_m of odometry path before the first frame of a GPS window
-// of its drive. The frames ahead are read from the feed into a lookahead (at most
-// gps_lead_m of them), not yet into the network.
+// Frame k lies within budget.gps_lead_m of odometry path before the first frame of a GPS
+// window of its drive: no ghosts there, so that the chain of frames carries the window's
+// correction back onto the map (a window reached through ghosts holds only the place it
+// is in). The frames ahead are read from the feed into a lookahead (at most gps_lead_m of
+// them), not yet into the network.
 bool Builder::leads_into_gps(int k, const std::vector<GpsWindow>& windows) {
   const double lead_m = config_.budget.gps_lead_m;
   if (lead_m <= 0.0) return false;
@@ -533,15 +533,22 @@ bool Builder::gps_between(int first, int last) const {
   return false;
 }
 
+// A solve while closing loops, of the last frames (`local`) or of the whole network:
+// counted with its wall time (of the optimisation) and CPU time (with the graph's making).
+void Builder::count_incremental_solve(bool local, double wall_s, double cpu_s) {
+  ++(local ? result_.local_solves : result_.incremental_solves);
+  (local ? result_.local_solve_s : result_.incremental_solve_s) += wall_s;
+  (local ? result_.costs.local_solves_s : result_.costs.global_solves_s) += cpu_s;
+}
+
 optimization::OptimizationResult Builder::solve(int node_limit, Solve mode, int first_free) {
   const double c0 = process_cpu_s();
   if (mode == Solve::kIncremental && first_free > 0 && !gps_between(first_free, node_limit - 1)) {
     const auto t0 = Clock::now();
     optimization::OptimizationResult r = solve_local(node_limit, first_free);
-    result_.local_solve_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
     if (r.ok()) grid_.rebuild(map_frames_, network_.poses());
-    ++result_.local_solves;
-    result_.costs.local_solves_s += process_cpu_s() - c0;
+    count_incremental_solve(true, wall_s, process_cpu_s() - c0);
     return r;
   }
   const bool final = mode == Solve::kFinal;
@@ -578,13 +585,11 @@ optimization::OptimizationResult Builder::solve(int node_limit, Solve mode, int 
   optimization::OptimizationResult r = optimization::optimize(graph, oc);
   if (final) shared_error_covariances(graph, network_.links(), oc, config_.calibration, &r);
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (mode == Solve::kIncremental) (first_free > 0 ? result_.local_solve_s : result_.incremental_solve_s) += seconds;
   if (r.ok()) {
     for (int k = 0; k < node_limit; ++k) network_.pose(k) = r.poses[static_cast<std::size_t>(k)];
     if (!final) grid_.rebuild(map_frames_, network_.poses());  // the map frames moved
   }
-  if (mode == Solve::kIncremental) ++(first_free > 0 ? result_.local_solves : result_.incremental_solves);
-  if (mode == Solve::kIncremental) (first_free > 0 ? result_.costs.local_solves_s : result_.costs.global_solves_s) += process_cpu_s() - c0;
+  if (mode == Solve::kIncremental) count_incremental_solve(first_free > 0, seconds, process_cpu_s() - c0);
   return r;
 }
 
@@ -726,14 +731,6 @@ MappingResult Builder::run() {
 }
 
 }  // namespace
-
-std::vector<KeyFrame> select_frames(const std::vector<KeyFrame>& frames, const MappingResult& result) {
-  std::vector<KeyFrame> out;
-  out.reserve(result.map_frames.size());
-  for (std::size_t k : result.map_frames)
-    if (k < frames.size()) out.push_back(frames[k]);
-  return out;
-}
 
 MappingResult build_map(const std::vector<KeyFrame>& frames, const std::vector<GpsObservation>& gps,
                         const MappingConfig& config, const ProgressCallback& progress) {

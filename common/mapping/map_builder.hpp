@@ -152,9 +152,6 @@ struct MappingResult {
   std::vector<KeyFrame> revisit_keyframes;
 };
 
-/// The map frames among `frames` (MappingResult::map_frames).
-std::vector<KeyFrame> select_frames(const std::vector<KeyFrame>& frames, const MappingResult& result);
-
 MappingResult build_map(const std::vector<KeyFrame>& frames, const std::vector<GpsObservation>& gps,
                         const MappingConfig& config, const ProgressCallback& progress = {});
 
