@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <charconv>
+#include <limits>
 #include <string>
 
 #include "core/angles.hpp"
 #include "core/order_statistics.hpp"
+#include "mapping/place_grid.hpp"
 #include "registration/kdtree2d.hpp"
 
 namespace umbra::mapping {
@@ -106,14 +108,20 @@ PairResidual residuals(const Placed& earlier, const Placed& later, const SelfChe
 }
 
 /// Earlier frames that show the place of frame `k` on other passes: nearest first, one per pass.
-std::vector<std::size_t> revisits_of(const std::vector<Placed>& frames, std::size_t k, const SelfCheckConfig& c) {
+/// `grid` files every frame at `positions` (headings unused), so that the search costs the
+/// frames around k, not every earlier frame.
+std::vector<std::size_t> revisits_of(const std::vector<Placed>& frames, std::size_t k, const SelfCheckConfig& c,
+                                     const PlaceGrid& grid, const std::vector<Pose2>& positions) {
   std::vector<std::pair<double, std::size_t>> candidates;
   const auto gap = static_cast<std::size_t>(std::max(1, c.revisit_min_index_gap));
-  for (std::size_t i = 0; i + gap <= k; ++i) {
+  if (k < gap) return {};
+  const std::vector<int> near = grid.near(positions[k], c.revisit_max_distance_m, kPi, positions,
+                                          std::numeric_limits<std::size_t>::max(), static_cast<int>(k - gap));
+  for (int n : near) {
+    const auto i = static_cast<std::size_t>(n);
     const double d = (frames[i].position - frames[k].position).norm();
     const double path = frames[k].path_m - frames[i].path_m;
-    if (d <= c.revisit_max_distance_m && path >= std::max(c.revisit_min_path_m, c.revisit_path_ratio * d))
-      candidates.emplace_back(d, i);
+    if (path >= std::max(c.revisit_min_path_m, c.revisit_path_ratio * d)) candidates.emplace_back(d, i);
   }
   std::sort(candidates.begin(), candidates.end());
   std::vector<std::size_t> out;
@@ -196,6 +204,11 @@ MapSelfCheck self_check(const Map& map, const std::vector<GpsResidual>& gps, con
                         const std::vector<MapFrame>& revisits) {
   MapSelfCheck out;
   const std::vector<Placed> frames = place(in_drive_order(map, revisits));
+  std::vector<Pose2> positions;
+  positions.reserve(frames.size());
+  for (const Placed& f : frames) positions.emplace_back(f.position.x(), f.position.y(), 0.0);
+  PlaceGrid grid(config.revisit_max_distance_m);  // cells of the search radius: 9 cells per query
+  for (std::size_t k = 0; k < frames.size(); ++k) grid.add(static_cast<int>(k), positions[k]);
   std::vector<double> neighbour, revisit;
   std::size_t degenerate_pairs = 0;
   for (std::size_t k = 0; k < frames.size(); ++k) {
@@ -207,7 +220,7 @@ MapSelfCheck self_check(const Map& map, const std::vector<GpsResidual>& gps, con
       neighbour.push_back(r.median_m);
       degenerate_pairs += r.degenerate ? 1 : 0;
     }
-    for (std::size_t i : revisits_of(frames, k, config)) {
+    for (std::size_t i : revisits_of(frames, k, config, grid, positions)) {
       const PairResidual r = residuals(frames[i], frames[k], config);
       if (r.overlaps) revisit.push_back(r.median_m);
     }
