@@ -22,9 +22,13 @@ PerPose per_pose_errors(const std::vector<AssociatedPose>& pairs, const Pose2& t
   return e;
 }
 
+// |x| of every known value: a pose without a heading (NaN: e.g. a localizer still
+// searching for it) counts for position only.
 std::vector<double> absolute_values(const std::vector<double>& v) {
-  std::vector<double> out(v.size());
-  std::transform(v.begin(), v.end(), out.begin(), [](double x) { return std::abs(x); });
+  std::vector<double> out;
+  out.reserve(v.size());
+  for (double x : v)
+    if (std::isfinite(x)) out.push_back(std::abs(x));
   return out;
 }
 
@@ -37,6 +41,8 @@ RelativeErrors relative_errors(const std::vector<AssociatedPose>& pairs) {
   if (pairs.size() < 2) return r;
   std::vector<double> translation, rotation;
   for (std::size_t k = 1; k < pairs.size(); ++k) {
+    // The motion from a pose without a heading is unknown.
+    if (!std::isfinite(pairs[k - 1].estimate.heading) || !std::isfinite(pairs[k].estimate.heading)) continue;
     const Pose2 d_est = pairs[k - 1].estimate.between(pairs[k].estimate);
     const Pose2 d_gt = pairs[k - 1].reference.between(pairs[k].reference);
     translation.push_back(translation_distance(d_est, d_gt));

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/angles.hpp"
 #include "geo/local_frame.hpp"
 #include "io/pose_file.hpp"
 
@@ -174,6 +175,38 @@ TEST_F(EvaluateTool, GeodeticCsvAgainstTumGroundTruth) {
   EXPECT_NE(table.out.find("no latitude/longitude"), std::string::npos) << table.out;
   EXPECT_NE(table.out.find("position RMSE [m]"), std::string::npos) << table.out;
   EXPECT_NE(table.out.find("0.500"), std::string::npos) << table.out;
+}
+
+// A localizer's rows before it found its heading (status initializing, heading written
+// as 0) count for position only: a heading error of 90 deg on them must not show.
+TEST_F(EvaluateTool, InitializingRowsCountForPositionOnly) {
+  const Trajectory gt = write_ground_truth(path("gt.tum"));
+  write_origin_file(path("o.origin"));
+  const geo::LocalFrame truth(kOrigin);
+  io::PoseTable table;
+  table.extra_columns = {"status"};
+  for (std::size_t k = 0; k < gt.size(); ++k) {
+    const bool initializing = k < 5;
+    io::PoseRow row;
+    row.timestamp_s = gt[k].timestamp_s;
+    row.pose = Pose2(gt[k].pose.x, gt[k].pose.y, initializing ? wrap_angle(gt[k].pose.heading + kPi / 2) : gt[k].pose.heading);
+    const GeodeticPoint g = truth.to_geodetic(gt[k].pose.translation() + (initializing ? kOffset : Eigen::Vector2d::Zero()));
+    row.latitude_deg = g.latitude_deg, row.longitude_deg = g.longitude_deg;
+    row.extra = {initializing ? "initializing" : "matched"};
+    table.rows.push_back(row);
+  }
+  io::write_pose_csv(path("loc.csv"), table);
+  const Outcome r = evaluate(path("gt.tum") + " " + path("o.origin") + " " + path("loc.csv") + " --json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NEAR(json_number(r.out, {"estimates", "rows_without_heading"}), 5, 0);
+  EXPECT_NEAR(json_number(r.out, {"estimates", "absolute", "position_m", "count"}), 60, 0);
+  EXPECT_NEAR(json_number(r.out, {"estimates", "absolute", "position_m", "max"}), 0.5, 3e-4);  // still scored
+  EXPECT_NEAR(json_number(r.out, {"estimates", "absolute", "heading_deg", "count"}), 55, 0);
+  EXPECT_NEAR(json_number(r.out, {"estimates", "absolute", "heading_deg", "max"}), 0.0, 1e-4);
+  EXPECT_NEAR(json_number(r.out, {"estimates", "relative", "rotation_deg", "max"}), 0.0, 1e-3);
+  const Outcome text = evaluate(path("gt.tum") + " " + path("o.origin") + " " + path("loc.csv"));
+  ASSERT_EQ(text.rc, 0) << text.err;
+  EXPECT_NE(text.out.find("5 rows with status initializing"), std::string::npos) << text.out;
 }
 
 TEST_F(EvaluateTool, BadInputExitsTwoWithOneLine) {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "eval/metrics.hpp"
 
@@ -123,4 +124,20 @@ TEST(Scores, DegenerateFitFallsBackToTranslation) {
 }
 
 }  // namespace
+TEST(Scores, APoseWithoutAHeadingCountsForPositionOnly) {
+  const double unknown = std::numeric_limits<double>::quiet_NaN();
+  std::vector<AssociatedPose> pairs = {
+      {0.0, Pose2(0.3, 0.4, unknown), Pose2(0, 0, 0), 0, MatchKind::kExact},  // 0.5 m off, heading unknown
+      {1.0, Pose2(1.0, 0.0, 0.1), Pose2(1, 0, 0), 1, MatchKind::kExact},
+      {2.0, Pose2(2.0, 0.0, 0.1), Pose2(2, 0, 0), 2, MatchKind::kExact}};
+  const TrajectoryScores s = score_trajectory(pairs);
+  EXPECT_EQ(s.absolute.position_m.count, 3U);
+  EXPECT_NEAR(s.absolute.position_m.max, 0.5, 1e-12);
+  EXPECT_EQ(s.absolute.heading_deg.count, 2U);
+  EXPECT_NEAR(s.absolute.heading_deg.rmse, rad_to_deg(0.1), 1e-9);
+  EXPECT_TRUE(std::isfinite(s.aligned.heading_deg.rmse));
+  EXPECT_EQ(s.relative.pairs, 1U);  // the motion from the pose without a heading is unknown
+  EXPECT_NEAR(s.relative.rotation_deg.max, 0.0, 1e-12);
+}
+
 }  // namespace umbra::eval

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <tuple>
 
 #include "geo/local_frame.hpp"
@@ -11,6 +12,20 @@
 
 namespace umbra::evaluate {
 namespace {
+
+// The column `status`, -1 without one.
+int status_column(const io::PoseTable& table) {
+  const auto& c = table.extra_columns;
+  const auto it = std::find(c.begin(), c.end(), "status");
+  return it == c.end() ? -1 : static_cast<int>(it - c.begin());
+}
+
+// A localizer's row written before it found its heading (status `initializing`) has a
+// position but no heading.
+bool without_heading(const io::PoseRow& row, int status) {
+  return status >= 0 && static_cast<std::size_t>(status) < row.extra.size() &&
+         row.extra[static_cast<std::size_t>(status)] == "initializing";
+}
 
 bool has_geodetic(const io::PoseRow& row) {
   return std::isfinite(row.latitude_deg) && std::isfinite(row.longitude_deg);
@@ -48,7 +63,9 @@ Estimate load_estimate(const std::string& label, const std::string& path, const 
   const bool geodetic = std::any_of(table.rows.begin(), table.rows.end(), has_geodetic);
   e.source = geodetic ? PositionSource::kGeodetic : PositionSource::kLocalXY;
   const geo::LocalFrame frame(origin);
-  for (const io::PoseRow& row : table.rows) {
+  const int status = status_column(table);
+  for (io::PoseRow row : table.rows) {
+    if (without_heading(row, status)) row.pose.heading = std::numeric_limits<double>::quiet_NaN(), ++e.rows_without_heading;
     if (!geodetic) {
       e.poses.push_back({row.timestamp_s, row.pose});
       continue;

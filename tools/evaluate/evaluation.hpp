@@ -29,6 +29,9 @@ struct Estimate {
   std::size_t rows = 0;                   ///< poses in the file
   std::size_t rows_without_geodetic = 0;  ///< dropped: the file has lat/lon, these rows do not
   Trajectory poses;                       ///< east/north of the origin
+  /// Rows whose `status` column reads `initializing` (a localizer that has a position but
+  /// has not found its heading yet): their heading is NaN, scored for position only.
+  std::size_t rows_without_heading = 0;
 };
 
 struct EstimateScore {

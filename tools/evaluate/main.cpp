@@ -29,7 +29,8 @@ app::Options make_options(Arguments* a) {
                  "A pose CSV with latitude/longitude is converted to east/north of ORIGIN; one without\n"
                  "(or TUM) has its x,y taken as east/north of ORIGIN, and the output says so; rows of\n"
                  "a CSV that has latitude/longitude elsewhere but not on that row are left out.\n"
-                 "Headings are used as written. The rigid fit uses positions only.");
+                 "Headings are used as written, except on rows whose status column reads initializing (a localizer\n"
+                 "that has not found its heading yet): those count for position only. The rigid fit uses positions only.");
   o.positional("GT.tum", "ground truth, TUM, metres east/north of ORIGIN", &a->gt);
   o.positional("ORIGIN", "origin file 'latitude longitude altitude' (e.g. intel.origin)", &a->origin);
   o.positional("POSES", "the estimate: pose CSV or TUM (optional with --compare)", &a->poses, false);

@@ -14,7 +14,7 @@ const char* const kJsonKeysHelp = R"(JSON output (--json), one object:
   association: {time_tolerance_s, max_gap_s}
   estimates: [ one per estimate, in command-line order:
     {label, file, position_source ("latitude_longitude" | "xy"), poses,
-     rows_without_latitude_longitude, matched, exact, interpolated,
+     rows_without_latitude_longitude, rows_without_heading, matched, exact, interpolated,
      skipped_outside_span, skipped_in_gap,
      absolute: {position_m: STATS, heading_deg: STATS},
      aligned: {fit_ok, fit_status, rotation_deg, translation_east_m,
@@ -101,6 +101,7 @@ std::string estimate(const EstimateScore& r) {
       .str("position_source", r.estimate.source == PositionSource::kGeodetic ? "latitude_longitude" : "xy")
       .count("poses", r.estimate.rows)
       .count("rows_without_latitude_longitude", r.estimate.rows_without_geodetic)
+      .count("rows_without_heading", r.estimate.rows_without_heading)
       .count("matched", a.matched())
       .count("exact", a.exact)
       .count("interpolated", a.interpolated)

@@ -89,6 +89,9 @@ void notes(Table& t, const Evaluation& e) {
     if (r.estimate.rows_without_geodetic > 0)
       out << "note: " << r.estimate.label << ": " << r.estimate.rows_without_geodetic
           << " rows without latitude/longitude were left out.\n";
+    if (r.estimate.rows_without_heading > 0)
+      out << "note: " << r.estimate.label << ": " << r.estimate.rows_without_heading
+          << " rows with status initializing (no heading yet) count for position only.\n";
     if (!r.scores.alignment.ok)
       out << "note: " << r.estimate.label << ": rigid fit " << eval::to_string(r.scores.alignment.status) << ".\n";
   }
