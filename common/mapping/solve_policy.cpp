@@ -1,0 +1,168 @@
+#include "mapping/builder.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <utility>
+
+#include "core/cpu_time.hpp"
+
+namespace umbra::mapping::detail {
+
+// A large correction onto places the map has refined before is the drive's own drift
+// since it last hung on the map (frame `anchor`): the frames since then are solved with
+// the map held. 0 (the whole network) when a closure reaches a place no pass has
+// revisited (news about the map's shape) or the drift spans more than 4 local solves.
+int Builder::drift_span(int k, std::size_t first_link, int anchor) const {
+  const LoopClosureConfig& lc = config_.loops;
+  if (!lc.local_large_corrections || lc.local_solve_frames <= 0) return 0;
+  const auto& links = network_.links();
+  for (std::size_t i = first_link; i < links.size(); ++i)
+    if (links[i].kind == NetworkEdge::Kind::kLoop && places_[static_cast<std::size_t>(links[i].from)].visits == 0)
+      return 0;
+  const int first = std::min(k + 1 - lc.local_solve_frames, anchor);
+  if (first < 1 || k + 1 - first > 4 * lc.local_solve_frames) return 0;
+  return first;
+}
+
+// The solve after a small correction: of the whole network when the closures reach map
+// frames no earlier pass has revisited (news about the map's shape), but no more often
+// than once per max(global_solve_spacing_m, global_solve_spacing_per_frame_m x frames) of
+// travel, so that the solves' cost per metre stays constant as the network grows;
+// otherwise of the last local_solve_frames frames only.
+int Builder::first_free(int k, const std::vector<Link>& closures) {
+  const LoopClosureConfig& lc = config_.loops;
+  if (lc.local_solve_frames <= 0) return 0;
+  bool news = !closures.empty();
+  for (const auto& l : closures) news = news && places_[static_cast<std::size_t>(l.from)].visits == 0;
+  const double travel = network_.travel(k);
+  const double spacing_m = std::max(lc.global_solve_spacing_m, lc.global_solve_spacing_per_frame_m * (k + 1));
+  if (news && travel - last_global_solve_m_ >= spacing_m) {
+    last_global_solve_m_ = travel;
+    ++result_.costs.whole_for_news;
+    return 0;
+  }
+  return std::max(0, k + 1 - lc.local_solve_frames);
+}
+
+// The solve of the last frames [first_free, node_limit) with the rest held: only those
+// frames and the held frames linked to them enter the graph, so that its cost does not
+// grow with the network (the same answer as the whole graph with the rest fixed, as long
+// as no GPS fix falls on the free frames: solve() checks).
+optimization::OptimizationResult Builder::solve_local(int node_limit, int first_free) {
+  std::vector<int> slot(static_cast<std::size_t>(node_limit), -1);
+  std::vector<int> node_of;  // graph node -> frame
+  optimization::PoseGraph graph;
+  auto use = [&](int k) {
+    int& s = slot[static_cast<std::size_t>(k)];
+    if (s < 0) s = graph.add_node(network_.pose(k)), node_of.push_back(k);
+    return s;
+  };
+  for (int k = first_free; k < node_limit; ++k)
+    if (role(k) != Role::kGhost) use(k);
+  for (const auto& p : priors_)
+    if (p.frame >= first_free && p.frame < node_limit) graph.add_prior(use(p.frame), p.pose, p.covariance);
+  for (const auto& l : network_.links()) {
+    if (l.from >= node_limit || l.to >= node_limit || (l.from < first_free && l.to < first_free)) continue;
+    const bool registration = l.kind != NetworkEdge::Kind::kOdometry;
+    const double scale = registration ? registration_scale_ : odometry_scale_;
+    const int a = use(l.from), b = use(l.to);
+    graph.add_relative(a, b, l.measurement, scale * l.covariance,
+                       registration ? optimization::RobustKernel::cauchy(config_.robust_scale)
+                                    : optimization::RobustKernel::none());
+  }
+  optimization::OptimizerConfig oc = config_.optimizer;
+  for (std::size_t n = 0; n < node_of.size(); ++n)
+    if (node_of[n] < first_free || role(node_of[n]) == Role::kGhost) oc.fixed_nodes.push_back(static_cast<int>(n));
+  oc.compute_covariances = false;
+  oc.max_rounds = std::min(oc.max_rounds, 3);
+  optimization::OptimizationResult r = optimization::optimize(graph, oc);
+  if (r.ok())
+    for (std::size_t n = 0; n < node_of.size(); ++n) network_.pose(node_of[n]) = r.poses[n];
+  return r;
+}
+
+bool Builder::gps_between(int first, int last) const {
+  const double margin_s = config_.gps.max_time_to_frame_s;
+  const double t0 = network_.frame(first).timestamp_s - margin_s, t1 = network_.frame(last).timestamp_s + margin_s;
+  for (const auto& g : gps_)
+    if (g.timestamp_s >= t0 && g.timestamp_s <= t1) return true;
+  return false;
+}
+
+// A solve while closing loops, of the last frames (`local`) or of the whole network:
+// counted with its wall time (of the optimisation) and CPU time (with the graph's making).
+void Builder::count_incremental_solve(bool local, double wall_s, double cpu_s) {
+  ++(local ? result_.local_solves : result_.incremental_solves);
+  (local ? result_.local_solve_s : result_.incremental_solve_s) += wall_s;
+  (local ? result_.costs.local_solves_s : result_.costs.global_solves_s) += cpu_s;
+}
+
+optimization::OptimizationResult Builder::solve(int node_limit, Solve mode, int first_free) {
+  const double c0 = process_cpu_s();
+  if (mode == Solve::kIncremental && first_free > 0 && !gps_between(first_free, node_limit - 1)) {
+    const auto t0 = Clock::now();
+    optimization::OptimizationResult r = solve_local(node_limit, first_free);
+    const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (r.ok()) grid_.rebuild(map_frames_, network_.poses());
+    count_incremental_solve(true, wall_s, process_cpu_s() - c0);
+    return r;
+  }
+  const bool final = mode == Solve::kFinal;
+  const bool robust = mode != Solve::kFinal;
+  optimization::PoseGraph graph;
+  for (int k = 0; k < node_limit; ++k) graph.add_node(network_.pose(k));
+  for (const auto& p : priors_)  // frames of an earlier map: they may move within their uncertainty
+    if (p.frame < node_limit) graph.add_prior(p.frame, p.pose, p.covariance);
+  for (const auto& l : network_.links()) {
+    if (l.from >= node_limit || l.to >= node_limit) continue;
+    // Registration can be wrong (a false minimum passes every local test); odometry
+    // cannot be wrong that way and stays the non-robust backbone of the network.
+    const bool registration = l.kind != NetworkEdge::Kind::kOdometry;
+    const double scale = registration ? registration_scale_ : odometry_scale_;
+    graph.add_relative(l.from, l.to, l.measurement, scale * l.covariance,
+                       registration && robust ? optimization::RobustKernel::cauchy(config_.robust_scale)
+                                              : optimization::RobustKernel::none());
+  }
+  const double t_limit = network_.frame(node_limit - 1).timestamp_s;
+  std::vector<GpsObservation> gps;
+  for (const auto& g : gps_)
+    if (mode != Solve::kIncremental || g.timestamp_s <= t_limit) gps.push_back(g);
+  const GpsConstraintStats stats =
+      add_gps_constraints(network_.frames(), gps, config_.gps, static_cast<std::size_t>(node_limit), &graph);
+  if (final) result_.gps = stats;
+  optimization::OptimizerConfig oc = config_.optimizer;
+  // Ghosts have no links: held where the map placed them, they cost the solver nothing.
+  for (int k = 0; k < node_limit; ++k)
+    if (k < first_free || role(k) == Role::kGhost) oc.fixed_nodes.push_back(k);
+  if (!oc.fixed_nodes.empty() && !graph.has_absolute_constraints()) oc.fixed_nodes.push_back(0);
+  oc.compute_covariances = final && config_.optimizer.compute_covariances;
+  if (mode == Solve::kIncremental) oc.max_rounds = std::min(oc.max_rounds, 3);
+  const auto t0 = Clock::now();
+  optimization::OptimizationResult r = optimization::optimize(graph, oc);
+  if (final) shared_error_covariances(graph, network_.links(), oc, config_.calibration, &r);
+  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (r.ok()) {
+    for (int k = 0; k < node_limit; ++k) network_.pose(k) = r.poses[static_cast<std::size_t>(k)];
+    if (!final) grid_.rebuild(map_frames_, network_.poses());  // the map frames moved
+  }
+  if (mode == Solve::kIncremental) count_incremental_solve(first_free > 0, seconds, process_cpu_s() - c0);
+  return r;
+}
+
+std::size_t Builder::drop_outliers(const std::vector<double>& mahalanobis) {
+  std::vector<Link> kept;
+  std::size_t dropped = 0;
+  const auto& links = network_.links();
+  for (std::size_t k = 0; k < links.size(); ++k) {
+    const double d = k < mahalanobis.size() ? mahalanobis[k] : 0.0;
+    if (links[k].kind != NetworkEdge::Kind::kOdometry && d > config_.max_mahalanobis) {
+      ++dropped;
+      continue;
+    }
+    kept.push_back(links[k]);
+  }
+  network_.set_links(std::move(kept));
+  return dropped;
+}
+
+}  // namespace umbra::mapping::detail
