@@ -267,7 +267,7 @@ network:
     visits_per_frame: 1
     # frames visiting a place with less travel than this between them are one pass [m] ([0.0, 1e+09])
     pass_gap_m: 30.0
-    # no ghosts within this odometry path before a GPS window (the chain carries its correction onto the map) [m] ([0.0, 1e+09])
+    # no ghosts within at most this odometry path before a GPS window (gps_lead_sigma_m; frames read ahead that far) [m] ([0.0, 1e+09])
     gps_lead_m: 2000.0
     # revisit by the nearest map frame to where the closures place a frame (place grid), not only by the closure's own (true | false)
     by_place: true
@@ -281,6 +281,8 @@ network:
     follow_sigma_translation_m: 0.2
     # ... and this one in heading [deg] ([0.001, 180.0])
     follow_sigma_rotation_deg: 1.5
+    # no ghosts where the chain of consecutive registrations into the next GPS window places a frame within this sigma [m] ([0.0, 1000.0])
+    gps_lead_sigma_m: 0.2
   dense:
     # register every remaining overlapping pair before the final solve (true | false)
     enabled: true

@@ -36,6 +36,8 @@ mapping::StreamLayout stream_layout(const DriveSet& set, const mapping::GpsAncho
   mapping::StreamLayout layout;
   layout.drives = std::max(set.drives(), 1);
   if (layout.drives <= 1) return layout;
+  for (std::size_t d = 0; d < set.loaded_drives && d < set.frames_per_drive.size(); ++d)
+    if (set.frames_per_drive[d] == 0) layout.frameless_drives.push_back(static_cast<int>(d));
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const auto n = static_cast<std::size_t>(layout.drives);
   std::vector<double> first(n, kInf), last(n, -kInf);

@@ -77,4 +77,27 @@ io::PoseTable frame_pose_table(const Map& map) {
   return table;
 }
 
+io::PoseTable every_frame_table(const std::vector<mapping::FinalFramePose>& frames,
+                                const std::vector<Eigen::Matrix3d>& map_covariances, bool georeferenced,
+                                const GeodeticPoint& origin) {
+  Map light;  // the frames' poses only, no scans
+  light.georeferenced = georeferenced;
+  light.origin = origin;
+  std::size_t slot = 0;
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    MapFrame f;
+    f.id = static_cast<std::uint32_t>(k);
+    f.timestamp_s = frames[k].timestamp_s;
+    f.pose = frames[k].pose;
+    f.covariance = Eigen::Matrix3d::Zero();
+    if (frames[k].map_frame && slot < map_covariances.size()) f.covariance = map_covariances[slot++];
+    f.drive = static_cast<std::uint32_t>(frames[k].drive);
+    light.frames.push_back(std::move(f));
+  }
+  io::PoseTable table = frame_pose_table(light);
+  table.extra_columns.push_back("map_frame");
+  for (std::size_t k = 0; k < frames.size(); ++k) table.rows[k].extra.push_back(frames[k].map_frame ? "1" : "0");
+  return table;
+}
+
 }  // namespace umbra::mapper

@@ -7,6 +7,7 @@
 #include "core/map.hpp"
 #include "io/pose_file.hpp"
 #include "mapping/keyframes.hpp"
+#include "mapping/map_builder.hpp"
 
 namespace umbra::mapper {
 
@@ -27,5 +28,12 @@ Map assemble_map(std::vector<mapping::KeyFrame>* frames, const FramePoses& poses
 /// One row per map frame: shared pose columns, then frame_id, sigma_x, sigma_y, sigma_heading, points,
 /// drive (the 0-based index of the frame's drive: its --log, after the drives of an --update map).
 io::PoseTable frame_pose_table(const Map& map);
+
+/// One row per input frame, map frames and revisits alike (mapping::MappingResult::every_frame,
+/// `map_covariances` the map frames' in order): the columns of frame_pose_table (a revisit's
+/// sigmas and points 0), frame_id the frame's index in the input, then map_frame (1 or 0).
+io::PoseTable every_frame_table(const std::vector<mapping::FinalFramePose>& frames,
+                                const std::vector<Eigen::Matrix3d>& map_covariances, bool georeferenced,
+                                const GeodeticPoint& origin);
 
 }  // namespace umbra::mapper

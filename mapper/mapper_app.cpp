@@ -39,7 +39,7 @@ struct Args {
   std::vector<std::string> logs;
   std::string log;  ///< the logs, ", " between them (one log: its path)
   std::string update;
-  std::string out, poses, tum, picture, trajectory, trajectory_origin, dead_reckoning;
+  std::string out, poses, all_poses, tum, picture, trajectory, trajectory_origin, dead_reckoning;
   io::BagTopics topics;
   std::vector<std::string> configs, sets;
   bool print_config = false, lenient = false, no_picture = false, quiet = false, keep_fixes = false;
@@ -211,6 +211,11 @@ int run(int argc, char** argv) {
            "frames again as this run did",
            &a.keep_fixes);
   opt.value("poses", "CSV", "also write one row per map frame: timestamp,x,y,heading,latitude,longitude,...", &a.poses);
+  opt.value("all-poses", "CSV",
+            "also write one row per frame, map frames and the frames that only revisited one alike, with its "
+            "final pose: the columns of --poses (a revisit's sigmas 0), then map_frame (1 or 0); every drive can "
+            "be scored by its drive column",
+            &a.all_poses);
   opt.value("tum", "FILE", "also write the map frame poses as TUM", &a.tum);
   opt.value("dead-reckoning", "CSV", "also write the frames' dead-reckoned poses (odometry aligned by the entry GPS)",
             &a.dead_reckoning);
@@ -244,6 +249,8 @@ int run(int argc, char** argv) {
   for (std::size_t k = 0; k < a.logs.size(); ++k) a.log += (k == 0 ? "" : ", ") + a.logs[k];
   if (!a.trajectory.empty() && (a.logs.size() > 1 || !a.update.empty()))
     throw app::UsageError("--trajectory maps one drive: not with several --log or --update");
+  if (!a.trajectory.empty() && !a.all_poses.empty())
+    throw app::UsageError("--all-poses writes the frames an optimised map revisited: not with --trajectory");
   if (a.out.empty()) throw app::UsageError("missing required option --out (see --help)");
   if (!a.trajectory.empty() && a.trajectory_origin.empty())
     throw app::UsageError("--trajectory needs --trajectory-origin LAT,LON,ALT");
@@ -294,6 +301,10 @@ int run(int argc, char** argv) {
   io::write_map(a.out, map);
   std::fprintf(stderr, "mapper: wrote %s (%zu frames)\n", a.out.c_str(), map.frames.size());
   if (!a.poses.empty()) io::write_pose_csv(a.poses, frame_pose_table(map)), std::fprintf(stderr, "mapper: wrote %s\n", a.poses.c_str());
+  if (!a.all_poses.empty() && result) {
+    io::write_pose_csv(a.all_poses, every_frame_table(result->every_frame, result->covariances, map.georeferenced, map.origin));
+    std::fprintf(stderr, "mapper: wrote %s\n", a.all_poses.c_str());
+  }
   if (!a.dead_reckoning.empty() && !dead_reckoning.empty()) {
     // The map's own frames with the dead-reckoned poses for a moment (no copy of the scans).
     auto swap_poses = [&] {

@@ -258,7 +258,7 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
   p.add(k + "budget.pass_gap_m", &b.pass_gap_m, {0.0, 1e9}, "m",
         "frames visiting a place with less travel than this between them are one pass");
   p.add(k + "budget.gps_lead_m", &b.gps_lead_m, {0.0, 1e9}, "m",
-        "no ghosts within this odometry path before a GPS window (the chain carries its correction onto the map)");
+        "no ghosts within at most this odometry path before a GPS window (gps_lead_sigma_m; frames read ahead that far)");
   p.add(k + "budget.by_place", &b.by_place,
         "revisit by the nearest map frame to where the closures place a frame (place grid), not only by the closure's own");
   p.add(k + "budget.follow_frames", &b.follow_frames, {0, 100}, "frames",
@@ -269,6 +269,8 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
         "... with this prediction sigma ...");
   p.add(k + "budget.follow_sigma_rotation_deg", &b.follow_sigma_rotation_deg, {0.001, 180.0}, "deg",
         "... and this one in heading");
+  p.add(k + "budget.gps_lead_sigma_m", &b.gps_lead_sigma_m, {0.0, 1000.0}, "m",
+        "no ghosts where the chain of consecutive registrations into the next GPS window places a frame within this sigma");
   auto& d = c.dense;
   p.add(k + "dense.enabled", &d.enabled, "register every remaining overlapping pair before the final solve");
   p.add(k + "dense.passes", &d.passes, {0, 20}, "count", "register, solve and repeat from the better poses");

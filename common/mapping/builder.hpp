@@ -47,6 +47,8 @@ class Builder {
   /// breaks the layout: the message says why).
   bool pull();
   bool fetch(KeyFrame* f);
+  /// Every drive strictly between drives a and b is a frameless one (true when b == a + 1).
+  bool skips_frameless(int a, int b) const;
   /// The scan of frame `freed` when no registration will use it again (no map frame).
   void release_if_passed(int freed);
   LoopCloser::Correction close_loops(int k, bool snap, std::vector<Link>* closures);
@@ -59,11 +61,18 @@ class Builder {
   Role role(int k) const { return places_[static_cast<std::size_t>(k)].role; }
   bool in_gps_window(double t_s, const std::vector<GpsWindow>& windows) const;
   bool leads_into_gps(int k, const std::vector<GpsWindow>& windows);
+  /// The chain's growth: frame k's consecutive registration (from k - 1, among the links
+  /// from first_link on) added to the drive's measured rates.
+  void measure_chain(int k, std::size_t first_link);
+  /// Position variance the chain of consecutive registrations accumulates over path_m.
+  double chain_variance_m2(double path_m) const;
   void place_frame(int k, const std::vector<Link>& closures, bool near_gps, std::size_t step_first);
   void promote(int g);
   bool follow_on_map(int k, bool near_gps, bool* resolve);
   bool saturated(int place, bool near_gps, int k) const;
   void count_visit(int k, int place, const std::vector<Link>& closures);
+  /// After the final solve: every ghost placed again by its closures on its map frames' final poses.
+  void place_ghosts_on_map();
   bool is_ghost_link(const Link& l) const { return role(l.from) == Role::kGhost || role(l.to) == Role::kGhost; }
 
   // --- solve policy (solve_policy.cpp)
@@ -108,6 +117,10 @@ class Builder {
   std::vector<double> own_time_s_;      // per frame: its timestamp before the timeline's shift
   bool feed_broken_ = false;
   const std::size_t max_revisit_scans_;
+  std::vector<bool> frameless_;  // per drive (StreamLayout::frameless_drives)
+  // The consecutive registrations so far: path, summed position variance (trace) and
+  // heading variance (budget.gps_lead_sigma_m).
+  double chain_path_m_ = 0.0, chain_position_m2_ = 0.0, chain_heading_rad2_ = 0.0;
   std::size_t revisit_scans_kept_ = 0;
 };
 

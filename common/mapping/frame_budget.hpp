@@ -24,9 +24,9 @@ struct FrameBudgetConfig {
   int visits_per_frame = 1;
   /// Frames that visit a place with less than this travel between them are one pass.
   double pass_gap_m = 30.0;
-  /// No ghosts within this odometry path before a GPS window: the chain of frames carries
-  /// the window's correction back onto the map (0: only inside the window's time margin).
-  /// City loop, 10.15 laps of 1.7 km: 300 m 0.52 m RMSE, 1000 m 0.47 m, 2000 m 0.40 m.
+  /// No ghosts before a GPS window where the chain of frames into it (gps_lead_sigma_m)
+  /// carries the window's correction back onto the map, within at most this odometry path
+  /// (the frames ahead are read into memory that far; 0: ghosts up to the window's time margin).
   double gps_lead_m = 2000.0;
   /// The revisit test by place (place_grid.hpp): a frame whose closures place it within
   /// radius_m and heading_deg of any map frame revisits that map frame's place, not only
@@ -42,6 +42,13 @@ struct FrameBudgetConfig {
   double follow_heading_deg = 45.0;
   double follow_sigma_translation_m = 0.2;
   double follow_sigma_rotation_deg = 1.5;
+  /// The lead into a GPS window, from the propagated uncertainty of the chain: a frame
+  /// whose chain of consecutive registrations into the next window places it within this
+  /// position sigma (the window would place it as tightly as following the map does,
+  /// follow_sigma_translation_m) is no ghost. The chain's growth per metre is measured on
+  /// the drive's own consecutive links so far: sigma^2(s) = q_xy s + q_heading s^3 / 3
+  /// (a random walk in position and in heading, the latter swinging the position sideways).
+  double gps_lead_sigma_m = 0.2;
 };
 
 /// True when one of `closures` (links from a map frame to frame k) places frame k within

@@ -50,6 +50,15 @@ Builder::Builder(FrameFeed& feed, const std::vector<GpsObservation>& gps, const 
   for (const auto& p : priors) last = std::max(last, p.frame);
   has_prior_.assign(static_cast<std::size_t>(last + 1), false);
   for (const auto& p : priors) has_prior_[static_cast<std::size_t>(p.frame)] = true;
+  frameless_.assign(static_cast<std::size_t>(drives_), false);
+  for (int d : layout.frameless_drives)
+    if (d >= 0 && d < drives_) frameless_[static_cast<std::size_t>(d)] = true;
+}
+
+bool Builder::skips_frameless(int a, int b) const {
+  for (int d = a + 1; d < b; ++d)
+    if (d < 0 || d >= drives_ || !frameless_[static_cast<std::size_t>(d)]) return false;
+  return true;
 }
 
 // Section 3.3, per drive: each drive's odometry aligned by its own entry window.
@@ -70,7 +79,7 @@ bool Builder::pull() {
   const int k = network_.size();
   const int previous = k == 0 ? -1 : network_.frame(k - 1).drive;
   const std::string where = "frame " + std::to_string(k) + " (drive " + std::to_string(f.drive) + ")";
-  if (f.drive != previous && f.drive != previous + 1)
+  if (f.drive != previous && !(f.drive > previous && skips_frameless(previous, f.drive)))
     result_.message = where + " follows drive " + std::to_string(previous) +
                       ": drives must be numbered 0, 1, ... in order, each drive's frames together";
   else if (f.drive >= drives_)
@@ -107,7 +116,17 @@ bool Builder::check_drives() {
   for (const auto& g : gps_) anchored[static_cast<std::size_t>(g.drive)] = true;
   for (const auto& p : priors_) anchored[static_cast<std::size_t>(network_.frame(p.frame).drive)] = true;
   result_.drive_parts = drive_parts(network_.frames(), network_.links(), anchored, drives_);
-  const DriveParts& parts = result_.drive_parts;
+  DriveParts& parts = result_.drive_parts;
+  for (std::size_t p = parts.parts.size(); p-- > 0;) {  // a drive without frames has no place to share
+    auto& drives = parts.parts[p];
+    drives.erase(std::remove_if(drives.begin(), drives.end(),
+                                [&](int d) { return frameless_[static_cast<std::size_t>(d)]; }),
+                 drives.end());
+    if (drives.empty()) {
+      parts.parts.erase(parts.parts.begin() + static_cast<std::ptrdiff_t>(p));
+      parts.anchored.erase(parts.anchored.begin() + static_cast<std::ptrdiff_t>(p));
+    }
+  }
   if (parts.connected() || parts.all_anchored()) return true;
   std::vector<int> lonely;
   for (std::size_t p = 1; p < parts.parts.size(); ++p)
@@ -155,6 +174,14 @@ void Builder::build_network() {
   }
   const int n = network_.size();
   for (int k = std::max(0, n - scan_lag); k < n; ++k) release_if_passed(k);
+  const double lead_sigma_m = config_.budget.gps_lead_sigma_m;
+  double lo = 0.0, hi = std::max(0.0, config_.budget.gps_lead_m);  // chain_variance_m2 grows with the path
+  if (chain_variance_m2(hi) <= lead_sigma_m * lead_sigma_m) lo = hi;
+  for (int i = 0; i < 50 && hi - lo > 0.1; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (chain_variance_m2(mid) <= lead_sigma_m * lead_sigma_m ? lo : hi) = mid;
+  }
+  result_.costs.gps_lead_m = lo;
   if (expected > 0) report("registration", static_cast<std::size_t>(n), static_cast<std::size_t>(n));
 }
 
@@ -183,6 +210,7 @@ bool Builder::register_frame(int k, bool near_gps) {
     CpuTimer timer(&result_.costs.front_end_s);
     loops_.travelled(front_.add_frame(k, odometry, &network_, role(k - 1) == Role::kGhost));
   }
+  measure_chain(k, step_first);
   std::vector<Link> closures;
   LoopCloser::Correction c = LoopCloser::Correction::kNone;
   {
@@ -235,6 +263,10 @@ void Builder::select_map_frames() {
   const auto& covariances = result_.final_solve.covariances;
   const std::vector<Pose2> initial = std::move(result_.initial_poses);
   result_.initial_poses.clear();
+  result_.every_frame.reserve(static_cast<std::size_t>(network_.size()));
+  for (int k = 0; k < network_.size(); ++k)
+    result_.every_frame.push_back({network_.frame(k).drive, own_time_s_[static_cast<std::size_t>(k)], network_.pose(k),
+                                   role(k) == Role::kMapFrame});
   for (std::size_t s = 0; s < map_frames_.size(); ++s) {
     const auto k = static_cast<std::size_t>(map_frames_[s]);
     slot[k] = static_cast<int>(s);
@@ -292,7 +324,7 @@ MappingResult Builder::run() {
   const int n = network_.size();
   for (const auto& p : priors_)
     if (p.frame >= n) return result_.message = "a pose prior on frame " + std::to_string(p.frame) + ", which does not exist", result_;
-  if (drives_ > 1 && network_.frame(n - 1).drive + 1 < drives_)
+  if (drives_ > 1 && !skips_frameless(network_.frame(n - 1).drive, drives_))
     return result_.message = "drive " + std::to_string(drives_ - 1) + " has no frames", result_;
   result_.scans_released = network_.scans_released();
   result_.scan_bytes_released = network_.scan_bytes_released();
@@ -331,6 +363,7 @@ MappingResult Builder::run() {
     return result_;
   }
   result_.ok = true;
+  place_ghosts_on_map();
   result_.gps_fit = gps_fit_report(network_.frames(), network_.poses(), gps_, config_.gps);
   select_map_frames();
   return result_;

@@ -76,6 +76,10 @@ struct StreamLayout {
   /// Revisits (frames that are no map frame) whose scans are kept for the self-check;
   /// the scans of later ones are freed once the front end has passed them.
   std::size_t max_revisit_scans = 5000;
+  /// Drives known to have no frames (an updated map's drive whose frames all only revisited
+  /// its other drives' places, so that none is in the map): the frames skip their numbers,
+  /// and they are no part of the drives' connectivity.
+  std::vector<int> frameless_drives;
 };
 
 /// Progress of a long stage: (stage name, done, total).
@@ -100,6 +104,19 @@ struct RegistrationCosts {
   std::size_t whole_for_large = 0;  ///< a confirmed large correction,
   std::size_t whole_for_gps = 0;    ///< a new GPS window
   std::size_t large_made_local = 0;  ///< large corrections of the drive's own drift, solved locally
+  /// The lead into a GPS window the chain's measured uncertainty gives at the end of the
+  /// registration (the path over which its sigma reaches budget.gps_lead_sigma_m, at most
+  /// budget.gps_lead_m).
+  double gps_lead_m = 0.0;
+};
+
+/// One input frame's final pose: its drive, its own timestamp (before the drives'
+/// timeline) and whether it holds its place in the map (a map frame) or only revisited one.
+struct FinalFramePose {
+  int drive = 0;
+  double timestamp_s = 0.0;
+  Pose2 pose;
+  bool map_frame = false;
 };
 
 struct MappingResult {
@@ -150,6 +167,10 @@ struct MappingResult {
   std::vector<std::size_t> revisit_frames;
   std::vector<Pose2> revisit_poses;
   std::vector<KeyFrame> revisit_keyframes;
+  /// Every input frame's final pose, in input order (map frames and revisits alike), so
+  /// that every drive can be scored, also one whose frames all revisit (mapper --all-poses).
+  /// A ghost is placed again by its closures on the final poses of its map frames.
+  std::vector<FinalFramePose> every_frame;
 };
 
 MappingResult build_map(const std::vector<KeyFrame>& frames, const std::vector<GpsObservation>& gps,

@@ -1,5 +1,6 @@
 #include "mapping/builder.hpp"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -82,14 +83,48 @@ void Builder::count_visit(int k, int place, const std::vector<Link>& closures) {
   }
 }
 
-// Frame k lies within budget.gps_lead_m of odometry path before the first frame of a GPS
-// window of its drive: no ghosts there, so that the chain of frames carries the window's
-// correction back onto the map (a window reached through ghosts holds only the place it
-// is in). The frames ahead are read from the feed into a lookahead (at most gps_lead_m of
-// them), not yet into the network.
+// The step from frame k - 1 to k is held by its registration and its odometry together:
+// the step's covariance is the inverse of their summed information.
+void Builder::measure_chain(int k, std::size_t first_link) {
+  const auto& links = network_.links();
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+  double length_m = -1.0;
+  for (std::size_t i = first_link; i < links.size(); ++i) {
+    const Link& l = links[i];
+    const bool step = l.kind == NetworkEdge::Kind::kSequential || l.kind == NetworkEdge::Kind::kOdometry;
+    if (!step || l.from != k - 1 || l.to != k) continue;
+    const Eigen::LDLT<Eigen::Matrix3d> c(0.5 * (l.covariance + l.covariance.transpose()));
+    if (c.info() != Eigen::Success || !c.isPositive()) continue;
+    information += c.solve(Eigen::Matrix3d::Identity());
+    if (l.kind == NetworkEdge::Kind::kSequential || length_m < 0.0) length_m = std::hypot(l.measurement.x, l.measurement.y);
+  }
+  const Eigen::LDLT<Eigen::Matrix3d> step(information);
+  if (length_m <= 0.0 || step.info() != Eigen::Success || !step.isPositive()) return;
+  const Eigen::Matrix3d covariance = step.solve(Eigen::Matrix3d::Identity());
+  chain_path_m_ += length_m;
+  chain_position_m2_ += covariance(0, 0) + covariance(1, 1);
+  chain_heading_rad2_ += covariance(2, 2);
+}
+
+// A random walk in position (q_xy per metre) and in heading (q_heading per metre), the
+// heading error swinging the position sideways: q_xy s + q_heading s^3 / 3.
+double Builder::chain_variance_m2(double path_m) const {
+  if (chain_path_m_ <= 0.0) return 0.0;
+  const double q_xy = chain_position_m2_ / chain_path_m_, q_heading = chain_heading_rad2_ / chain_path_m_;
+  return q_xy * path_m + q_heading * path_m * path_m * path_m / 3.0;
+}
+
+// Frame k lies before the first frame of a GPS window of its drive, close enough that the
+// chain of consecutive registrations into the window places it within gps_lead_sigma_m
+// (and within at most gps_lead_m of odometry path): no ghosts there, so that the chain of
+// frames carries the window's correction back onto the map (a window reached through
+// ghosts holds only the place it is in). Farther back the window knows less about the
+// frame than the map it follows. The frames ahead are read from the feed into a lookahead,
+// not yet into the network.
 bool Builder::leads_into_gps(int k, const std::vector<GpsWindow>& windows) {
   const double lead_m = config_.budget.gps_lead_m;
   if (lead_m <= 0.0) return false;
+  const double max_variance_m2 = config_.budget.gps_lead_sigma_m * config_.budget.gps_lead_sigma_m;
   const KeyFrame& me = network_.frame(k);
   double t0 = std::numeric_limits<double>::infinity();  // the next window's start
   for (const auto& w : windows)
@@ -107,7 +142,7 @@ bool Builder::leads_into_gps(int k, const std::vector<GpsWindow>& windows) {
     if (f.drive != me.drive) return false;
     path_m += (f.odometry.translation() - last).norm();
     last = f.odometry.translation();
-    if (path_m > lead_m) return false;
+    if (path_m > lead_m || chain_variance_m2(path_m) > max_variance_m2) return false;
     if (f.timestamp_s + timeline_.shift(f.drive) >= t0) return true;
   }
 }
@@ -156,6 +191,17 @@ void Builder::promote(int g) {
     if (l.kind == NetworkEdge::Kind::kLoop && !is_ghost_link(l)) network_.add(l);
   p.closures.clear();
   --result_.ghosts;
+}
+
+// A ghost was held where the map placed it as the drive followed the map; the map frames
+// its closures reach have moved since (the dense pass, the final solve): it follows them,
+// so that a drive of ghosts can be scored against the map it revisits.
+void Builder::place_ghosts_on_map() {
+  for (int k = 0; k < network_.size(); ++k) {
+    const Place& p = places_[static_cast<std::size_t>(k)];
+    Pose2 pose;
+    if (p.role == Role::kGhost && pose_from_closures(network_, p.closures, &pose)) network_.pose(k) = pose;
+  }
 }
 
 }  // namespace umbra::mapping::detail

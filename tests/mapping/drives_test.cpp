@@ -228,5 +228,71 @@ TEST(Drives, AnUpdatedMapMatchesMappingBothDrivesTogether) {
   EXPECT_GT(updated.drive_parts.links_between, 20u);
 }
 
+// With the frame budget the second drive only revisits the first one's places, so the map
+// holds no frame of it; every frame's final pose still comes back with its drive and own
+// time, so that the second drive can be scored on its own.
+TEST(Drives, EveryFrameOfADriveThatOnlyRevisitsHasItsFinalPose) {
+  const Drive a = make_drive({}), b = make_drive(second_drive());
+  const Drive all = join({a, b});
+  const MappingResult r = build_map(all.frames, all.gps, {}, MappingConfig{});
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_EQ(r.every_frame.size(), all.frames.size());
+  std::size_t map_frames = 0, of_b = 0;
+  std::vector<Pose2> poses;
+  for (std::size_t k = 0; k < all.frames.size(); ++k) {
+    const FinalFramePose& f = r.every_frame[k];
+    EXPECT_EQ(f.drive, all.frames[k].drive);
+    EXPECT_EQ(f.timestamp_s, all.frames[k].timestamp_s);  // its own time, not the timeline's
+    map_frames += f.map_frame;
+    of_b += f.map_frame && f.drive == 1;
+    poses.push_back(f.pose);
+  }
+  EXPECT_EQ(map_frames, r.map_frames.size());
+  EXPECT_LT(of_b, b.frames.size() / 4);  // drive 1 mostly revisits
+  for (std::size_t s = 0; s < r.map_frames.size(); ++s)  // a map frame's pose is the map's
+    EXPECT_EQ(r.every_frame[r.map_frames[s]].pose.x, r.poses[s].x);
+  const std::size_t na = a.frames.size();
+  EXPECT_LT(rmse(poses, all.truth, 0, na), 0.05);
+  EXPECT_LT(rmse(poses, all.truth, na, all.frames.size()), 0.05);  // drive 1's revisits are on the truth too
+}
+
+/// Hands out the frames one at a time.
+class Feed : public FrameFeed {
+ public:
+  explicit Feed(const std::vector<KeyFrame>& frames) : frames_(frames) {}
+  bool next(KeyFrame* out) override {
+    if (next_ >= frames_.size()) return false;
+    *out = frames_[next_++];
+    return true;
+  }
+
+ private:
+  const std::vector<KeyFrame>& frames_;
+  std::size_t next_ = 0;
+};
+
+// An updated map can hold a drive with no frames (all of them only revisited): the frames
+// skip its number when the layout names it frameless, and it is no part apart.
+TEST(Drives, ADriveWithoutFramesIsSkippedWhenTheLayoutNamesIt) {
+  DriveSpec later = second_drive();
+  later.drive = 2;
+  const Drive all = join({make_drive({}), make_drive(later)});
+  StreamLayout layout;
+  layout.drives = 3;
+  layout.timeline = make_timeline(all.frames, all.gps, 3, timeline_gap_s(GpsAnchorConfig{}));
+  Feed unnamed(all.frames);
+  const MappingResult bad = build_map(unnamed, all.gps, {}, layout, every_frame());
+  EXPECT_FALSE(bad.ok);
+  EXPECT_NE(bad.message.find("follows drive 0"), std::string::npos) << bad.message;
+  layout.frameless_drives = {1};
+  Feed named(all.frames);
+  const MappingResult r = build_map(named, all.gps, {}, layout, every_frame());
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_TRUE(r.drive_parts.connected());
+  ASSERT_EQ(r.drive_parts.parts.size(), 1u);
+  EXPECT_EQ(r.drive_parts.parts[0], (std::vector<int>{0, 2}));
+  EXPECT_LT(rmse(r.poses, all.truth, 0, all.frames.size()), 0.05);
+}
+
 }  // namespace
 }  // namespace umbra::mapping

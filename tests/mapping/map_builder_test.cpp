@@ -164,17 +164,38 @@ TEST(MapBuilder, LapsOnOtherLinesRevisitTheFirstLapsPlaces) {
   for (const auto& e : r.edges) EXPECT_LT(static_cast<std::size_t>(std::max(e.from, e.to)), r.map_frames.size());
 }
 
-// Within budget.gps_lead_m before a GPS window no frame is a ghost: the chain into the
-// exit window carries its correction onto the map (the whole 768 m drive here).
+// Within budget.gps_lead_m before a GPS window no frame is a ghost when the chain into the
+// exit window is trusted that far (gps_lead_sigma_m): the whole 768 m drive here.
 TEST(MapBuilder, NoGhostsOnTheWayIntoAGpsWindow) {
   const SyntheticDrive d = make_drive_along(laps_on_lines({0.0, 1.2, -1.2, 0.8}), true);
   MappingConfig config;
   config.budget.gps_lead_m = 1000.0;
+  config.budget.gps_lead_sigma_m = 1000.0;
   const MappingResult r = build_map(d.frames, d.gps, config);
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_EQ(r.ghosts, 0u);
   EXPECT_GT(r.revisits, d.frames.size() / 2);  // the later laps still only revisit
   EXPECT_LT(rmse(r.poses, truth_of_map_frames(d, r)), 0.10);
+  EXPECT_DOUBLE_EQ(r.costs.gps_lead_m, 1000.0);
+}
+
+// The lead into a GPS window is where the chain of consecutive registrations into it has
+// grown to gps_lead_sigma_m: a few tens of metres at 0.2 m, longer for a looser sigma, and
+// ghosts before it, never within it.
+TEST(MapBuilder, TheLeadIntoAGpsWindowIsWhereTheChainsUncertaintyReachesItsSigma) {
+  const SyntheticDrive d = make_drive_along(laps_on_lines({0.0, 1.2, -1.2, 0.8}), true);
+  MappingConfig config;
+  config.budget.gps_lead_m = 1000.0;
+  const MappingResult tight = build_map(d.frames, d.gps, config);
+  config.budget.gps_lead_sigma_m = 1.0;
+  const MappingResult loose = build_map(d.frames, d.gps, config);
+  ASSERT_TRUE(tight.ok && loose.ok) << tight.message << loose.message;
+  EXPECT_GT(tight.costs.gps_lead_m, 1.0);
+  EXPECT_LT(tight.costs.gps_lead_m, 200.0);
+  EXPECT_GT(loose.costs.gps_lead_m, tight.costs.gps_lead_m);
+  EXPECT_GT(tight.ghosts, 0u);
+  EXPECT_GE(tight.ghosts, loose.ghosts);
+  EXPECT_LT(rmse(tight.poses, truth_of_map_frames(d, tight)), 0.10);
 }
 
 TEST(MapBuilder, TooFewFramesIsAnErrorNotACrash) {
