@@ -129,6 +129,10 @@ icp:
   unconstrained_sigma_m: 100.0
   # final pairs closer than this count as inliers (match verification) [m] ([0.0, 100.0])
   inlier_distance_m: 0.15
+  # point noise model (point_to_line): the laser's range sigma; with point_bearing_noise_deg, each pair weighed by its residual's variance (both 0: all pairs alike) [m] ([0.0, 1.0])
+  point_range_noise_m: 0.0
+  # point noise model: the laser's bearing sigma [deg] ([0.0, 5.0])
+  point_bearing_noise_deg: 0.0
 
 network:
   # registration covariances are inflated by this before entering the network ([0.001, 1e+06])

@@ -44,6 +44,11 @@ void bind(ParamSet& p, const std::string& prefix, registration::IcpConfig& c) {
         "sigma reported along an unconstrained direction");
   p.add(k + "inlier_distance_m", &c.inlier_distance_m, {0.0, 100.0}, "m",
         "final pairs closer than this count as inliers (match verification)");
+  p.add(k + "point_range_noise_m", &c.point_range_noise_m, {0.0, 1.0}, "m",
+        "point noise model (point_to_line): the laser's range sigma; with point_bearing_noise_deg, each pair "
+        "weighed by its residual's variance (both 0: all pairs alike)");
+  p.add(k + "point_bearing_noise_deg", &c.point_bearing_noise_deg, {0.0, 5.0}, "deg",
+        "point noise model: the laser's bearing sigma");
 }
 
 void bind(ParamSet& p, const std::string& prefix, registration::CorrelativeConfig& c) {

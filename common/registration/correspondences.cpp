@@ -6,6 +6,28 @@
 
 namespace umbra::registration {
 
+namespace {
+
+// Variance along the normal n of a point at `ray` from its sensor: range noise along the
+// ray, bearing noise times the range across it. Rays start at the robot origin (scans are
+// in the robot frame; the laser's mounting offset is neglected).
+double along_normal_variance(const Eigen::Vector2d& ray, const Eigen::Vector2d& n, double sr, double sb) {
+  const double r2 = ray.squaredNorm();
+  const double c2 = r2 > 0.0 ? std::pow(n.dot(ray), 2) / r2 : 1.0;
+  return sr * sr * c2 + r2 * sb * sb * (1.0 - c2);
+}
+
+// Sigma of the point-to-line residual of a source point (its ray `source_ray`, rotated
+// into the reference frame) against reference point r with normal n; at least one range
+// sigma (at grazing incidence the range noise alone would claim a line known exactly).
+double residual_sigma(const Eigen::Vector2d& source_ray, const Eigen::Vector2d& r, const Eigen::Vector2d& n,
+                      double sr, double sb) {
+  const double var = along_normal_variance(source_ray, n, sr, sb) + along_normal_variance(r, n, sr, sb);
+  return std::sqrt(std::max({var, sr * sr, 1e-12}));
+}
+
+}  // namespace
+
 void find_correspondences(const ReferenceScan& reference, const ScanPoints& source, const Pose2& pose,
                           const IcpPrior& prior, const IcpConfig& config, std::vector<Correspondence>* out) {
   out->clear();
@@ -16,6 +38,8 @@ void find_correspondences(const ReferenceScan& reference, const ScanPoints& sour
   const auto& ref_pts = reference.scan().points;
   const auto& ref_nrm = reference.scan().normals;
   const bool point_to_line = config.metric == IcpMetric::kPointToLine;
+  const double sr = config.point_range_noise_m, sb = deg_to_rad(config.point_bearing_noise_deg);
+  const bool noise_model = sr > 0.0 || sb > 0.0;
   for (std::size_t i = 0; i < source.points.size(); ++i) {
     const Eigen::Vector2d& p = source.points[i];
     const Eigen::Vector2d q(c * p.x() - s * p.y() + pose.x, s * p.x() + c * p.y() + pose.y);
@@ -29,8 +53,10 @@ void find_correspondences(const ReferenceScan& reference, const ScanPoints& sour
     const Eigen::Vector2d n_rot(c * n_src.x() - s * n_src.y(), s * n_src.x() + c * n_src.y());
     const Eigen::Vector2d& n_ref = ref_nrm[static_cast<std::size_t>(j)];
     if (n_rot.dot(n_ref) < cos_max) continue;  // normals must agree (both face their sensor)
-    const double e = point_to_line ? std::abs(n_ref.dot(q - ref_pts[static_cast<std::size_t>(j)])) : std::sqrt(d2);
-    out->push_back({static_cast<int>(i), j, e, 1.0});
+    const Eigen::Vector2d& r = ref_pts[static_cast<std::size_t>(j)];
+    const double e = point_to_line ? std::abs(n_ref.dot(q - r)) : std::sqrt(d2);
+    const double sigma = point_to_line && noise_model ? residual_sigma(q - pose.translation(), r, n_ref, sr, sb) : 1.0;
+    out->push_back({static_cast<int>(i), j, e, 1.0, sigma});
   }
 }
 
@@ -44,17 +70,20 @@ double m_estimator_weight(double e, double mean, double sigma) {
 int weigh_correspondences(std::vector<Correspondence>* pairs, bool m_estimator) {
   if (pairs->empty()) return 0;
   if (!m_estimator) {
-    for (auto& c : *pairs) c.weight = 1.0;
+    for (auto& c : *pairs) c.weight = 1.0 / (c.sigma * c.sigma);
     return static_cast<int>(pairs->size());
   }
   double sum = 0.0, sum2 = 0.0;
-  for (const auto& c : *pairs) sum += c.residual, sum2 += c.residual * c.residual;
+  for (const auto& c : *pairs) {
+    const double e = c.residual / c.sigma;
+    sum += e, sum2 += e * e;
+  }
   const double n = static_cast<double>(pairs->size());
   const double mean = sum / n;
   const double sigma = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
   int kept = 0;
   for (auto& c : *pairs) {
-    c.weight = m_estimator_weight(c.residual, mean, sigma);
+    c.weight = m_estimator_weight(c.residual / c.sigma, mean, sigma) / (c.sigma * c.sigma);
     if (c.weight > 0.0) ++kept;
   }
   return kept;

@@ -37,7 +37,7 @@ bool update_pose(const ReferenceScan& reference, const ScanPoints& source, const
   const Information info = accumulate(reference, source, pairs, *pose, config.metric);
   Eigen::Vector3d delta;
   if (!solve_constrained_step(info, lever_m, config.degeneracy_ratio, &delta)) return false;
-  const double dof = info.weight_sum * info.residual_dims - 3.0;
+  const double dof = info.lambda_sum * info.residual_dims - 3.0;
   const double sigma2 = dof > 0.0 ? info.weighted_sq_sum / dof : 0.0;
   if (sigma2 > 0.0) *significance = std::sqrt(std::max(0.0, delta.dot(info.H * delta)) / sigma2);
   *pose = Pose2(pose->x + delta.x(), pose->y + delta.y(), wrap_angle(pose->heading + delta.z()));

@@ -14,7 +14,8 @@ struct Correspondence {
   int source = 0;
   int reference = 0;
   double residual = 0.0;  ///< |e|: point distance, or |point-to-line distance|
-  double weight = 1.0;    ///< lambda
+  double weight = 1.0;    ///< lambda (divided by sigma^2 with the point noise model)
+  double sigma = 1.0;     ///< the residual's noise (IcpConfig::point_range_noise_m ...); 1 without
 };
 
 /// Nearest reference point of each source point placed at `pose`, within the
@@ -23,7 +24,8 @@ void find_correspondences(const ReferenceScan& reference, const ScanPoints& sour
                           const IcpPrior& prior, const IcpConfig& config, std::vector<Correspondence>* out);
 
 /// Sets the paper's lambda weights from the residuals' mean and standard deviation
-/// (all 1 when disabled). Returns the number of correspondences with non-zero weight.
+/// (all 1 when disabled), of the residuals in sigmas and divided by sigma^2 when the
+/// pairs carry a noise model. Returns the number of correspondences with non-zero weight.
 int weigh_correspondences(std::vector<Correspondence>* pairs, bool m_estimator);
 
 /// Weighted closed-form rigid transform (the paper's arctan / centroid solution)
@@ -39,6 +41,7 @@ struct Information {
   double weighted_sq_sum = 0.0;
   double weight_sum = 0.0;
   int residual_dims = 1;  ///< 1 per pair (point-to-line) or 2 (point-to-point)
+  double lambda_sum = 0.0;  ///< sum of lambda (weight_sum without the point noise model): the pairs counted
 };
 Information accumulate(const ReferenceScan& reference, const ScanPoints& source,
                        const std::vector<Correspondence>& pairs, const Pose2& pose, IcpMetric metric);

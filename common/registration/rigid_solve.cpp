@@ -51,6 +51,7 @@ Information accumulate(const ReferenceScan& reference, const ScanPoints& source,
     const Eigen::Vector2d drp(-rp.y(), rp.x());  // d(R p)/d heading
     const Eigen::Vector2d r = rp + pose.translation() - ref_pts[static_cast<std::size_t>(k.reference)];
     info.weight_sum += k.weight;
+    info.lambda_sum += k.weight * k.sigma * k.sigma;
     if (metric == IcpMetric::kPointToLine) {
       const Eigen::Vector2d& n = ref_nrm[static_cast<std::size_t>(k.reference)];
       const Eigen::Vector3d J(n.x(), n.y(), n.dot(drp));
@@ -98,7 +99,7 @@ bool solve_constrained_step(const Information& info, double lever_m, double dege
 CovarianceResult estimate_covariance(const Information& info, double lever_m, const IcpConfig& config,
                                      double weakest_cap) {
   CovarianceResult out;
-  const double dof = info.weight_sum * info.residual_dims - 3.0;
+  const double dof = info.lambda_sum * info.residual_dims - 3.0;
   const double sigma2 = dof > 0.0 ? info.weighted_sq_sum / dof : 1.0;
   const Eigen::Matrix3d S = scaling(lever_m);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(S * info.H * S);

@@ -13,6 +13,7 @@ namespace {
 
 using umbra::testing::LaserSpec;
 using umbra::testing::make_scan;
+using umbra::testing::World;
 
 ScanPoints points_at(const umbra::testing::World& w, const Pose2& pose, double noise_m = 0.0, unsigned seed = 1) {
   LaserSpec spec;
@@ -207,6 +208,91 @@ TEST(Icp, PointToLineJacobianMatchesNumericalDerivative) {
     h(k) = 1e-6;
     const double numeric = (cost(x0 + h) - cost(x0 - h)) / 2e-6;
     EXPECT_NEAR(numeric, info.g(k), 1e-6 * std::max(1.0, std::abs(numeric)));
+  }
+}
+
+// A street of the simulator's kind (sim/laser_model.cpp): the laser's bearing noise moves a
+// point r * 0.2 deg across its ray, so far points on walls seen at grazing incidence are
+// ten times noisier than near ones. Weighed by their own noise (IcpConfig::point_*), the
+// registrations' heading spreads less than with every pair alike (by 16 %), and the
+// covariance the match reports covers its errors.
+World street_world() {
+  World w;
+  w.segments.push_back({{-40, -8}, {200, -8}});
+  w.segments.push_back({{-40, 9}, {200, 9}});
+  for (int k = 0; k < 12; ++k) {
+    const double x = -20 + 17.0 * k;
+    w.add_box(x, -8, x + 2, -6.5 + 0.3 * (k % 3));
+    w.add_box(x + 8, 7.5 - 0.4 * (k % 2), x + 9.5, 9);
+  }
+  return w;
+}
+
+ScanPoints street_points(const World& w, const Pose2& pose, unsigned seed) {
+  LaserSpec spec;
+  spec.range_noise_m = 0.04;
+  spec.bearing_noise_rad = deg_to_rad(0.2);
+  scan::PreprocessConfig pre;
+  pre.clustering.range_noise_m = 0.04, pre.foliage.range_noise_m = 0.04, pre.foliage.bearing_noise_deg = 0.2;
+  return scan::preprocess(make_scan(w, pose, spec, seed), SensorMounting{}, pre).points;
+}
+
+struct Spread {
+  double heading_rms_rad = 0.0;
+  int inside = 0;  // errors inside the reported covariance's chi2(3) 99 % ellipsoid
+};
+
+Spread street_spread(const IcpConfig& config, int trials) {
+  const World world = street_world();
+  const Pose2 motion(1.2, 0.05, 0.004);
+  Spread out;
+  for (int t = 0; t < trials; ++t) {
+    const Pose2 a(0.3 * t, 0.1 * (t % 3), 0.002 * (t % 5));
+    const ReferenceScan ref(street_points(world, a, 300 + 2 * t));
+    const ScanPoints src = street_points(world, a * motion, 301 + 2 * t);
+    IcpPrior prior;
+    prior.guess = motion * Pose2(0.05, -0.03, 0.004);
+    const IcpResult r = align(ref, src, prior, config);
+    EXPECT_TRUE(r.trusted) << "trial " << t;
+    const Eigen::Vector3d e(r.pose.x - motion.x, r.pose.y - motion.y, angle_diff(r.pose.heading, motion.heading));
+    out.heading_rms_rad += e.z() * e.z();
+    if (e.dot(r.covariance.ldlt().solve(e)) < 11.34) ++out.inside;
+  }
+  out.heading_rms_rad = std::sqrt(out.heading_rms_rad / trials);
+  return out;
+}
+
+TEST(Icp, PointNoiseModelWeighsFarGrazingPointsByTheirBearingNoise) {
+  const int trials = 40;
+  IcpConfig alike;
+  IcpConfig weighed;
+  weighed.point_range_noise_m = 0.04, weighed.point_bearing_noise_deg = 0.2;
+  const Spread a = street_spread(alike, trials), w = street_spread(weighed, trials);
+  EXPECT_LT(w.heading_rms_rad, 0.9 * a.heading_rms_rad) << a.heading_rms_rad << " vs " << w.heading_rms_rad;  // 1.11 -> 0.93 mrad
+  EXPECT_GE(w.inside, trials * 8 / 10);
+}
+
+TEST(Icp, PointNoiseModelOffIsThePapersWeights) {
+  // Both noises 0: every pair weighs alike, the result is that of the plain M-estimator.
+  const auto world = umbra::testing::room_world();
+  const ReferenceScan ref(points_at(world, Pose2(), 0.01, 7));
+  const ScanPoints src = points_at(world, Pose2(0.5, 0.1, 0.05), 0.01, 8);
+  IcpPrior prior;
+  prior.guess = Pose2(0.4, 0.0, 0.0);
+  IcpConfig off;
+  const IcpResult r = align(ref, src, prior, off);
+  IcpConfig range_only = off;
+  range_only.point_range_noise_m = 0.01;  // a range noise alone: between one and two range variances
+  const IcpResult q = align(ref, src, prior, range_only);
+  EXPECT_LT(translation_distance(r.pose, Pose2(0.5, 0.1, 0.05)), 0.01);
+  EXPECT_LT(translation_distance(q.pose, Pose2(0.5, 0.1, 0.05)), 0.01);
+  std::vector<Correspondence> pairs;
+  find_correspondences(ref, src, r.pose, prior, off, &pairs);
+  for (const auto& c : pairs) ASSERT_EQ(c.sigma, 1.0);
+  find_correspondences(ref, src, r.pose, prior, range_only, &pairs);
+  for (const auto& c : pairs) {
+    ASSERT_GE(c.sigma, 0.01);
+    ASSERT_LE(c.sigma, std::sqrt(2.0) * 0.01 + 1e-12);
   }
 }
 

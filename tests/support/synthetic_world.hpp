@@ -62,6 +62,9 @@ struct LaserSpec {
   double fov_deg = 180.0;
   double max_range_m = 80.0;
   double range_noise_m = 0.0;
+  /// The ray is cast this far (one sigma) off its nominal bearing, which the scan reports,
+  /// like the simulator's laser (sim/laser_model.cpp); its own seeded stream.
+  double bearing_noise_rad = 0.0;
 };
 
 /// A scan from robot pose `pose` (laser at the robot origin), optional seeded noise.
@@ -72,8 +75,11 @@ inline LaserScan make_scan(const World& w, const Pose2& pose, const LaserSpec& s
   s.max_range_m = spec.max_range_m;
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, spec.range_noise_m > 0 ? spec.range_noise_m : 1.0);
+  std::mt19937 bearing_rng(seed + 7919u);
+  std::normal_distribution<double> bearing(0.0, spec.bearing_noise_rad > 0 ? spec.bearing_noise_rad : 1.0);
   for (int i = 0; i < spec.beams; ++i) {
-    const double a = pose.heading + s.angle_min_rad + i * s.angle_increment_rad;
+    const double a = pose.heading + s.angle_min_rad + i * s.angle_increment_rad +
+                     (spec.bearing_noise_rad > 0 ? bearing(bearing_rng) : 0.0);
     double r = w.cast(pose.translation(), {std::cos(a), std::sin(a)});
     if (!(r < spec.max_range_m)) r = spec.max_range_m + 1.0;
     else if (spec.range_noise_m > 0) r += noise(rng);
