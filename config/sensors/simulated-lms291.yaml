@@ -9,3 +9,8 @@ clustering:
 foliage:
   range_noise_m: 0.04
   bearing_noise_deg: 0.2
+# ICP weighs each point-to-line pair by the variance this noise gives its residual
+# (range along the ray, range x bearing across it, both points).
+icp:
+  point_range_noise_m: 0.04
+  point_bearing_noise_deg: 0.2

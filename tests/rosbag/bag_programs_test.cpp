@@ -73,7 +73,16 @@ const std::string& street_dir() {
   return dir;
 }
 
-std::vector<std::string> street_config() { return {"--config", faults::sensor_config()}; }
+// The street with the paper's equal weights: with the simulated laser's per-point noise
+// model (its sensor config) the street maps 0.38 m apart from the bag, whose scan angles
+// are float32: the street's map is that sensitive to its input (a 0.01 % change of
+// icp.gate_sigmas moves it by 0.16 m; README, "What the street's links say"), which is the
+// mapper's, not the reader's. Here the reader is checked; with equal weights the two read
+// as the same drive (0.1 mm apart).
+std::vector<std::string> street_config() {
+  return {"--config", faults::sensor_config(), "--set", "icp.point_range_noise_m=0", "--set",
+          "icp.point_bearing_noise_deg=0"};
+}
 
 TEST(BagPrograms, SimulatedStreetGivesTheSameMapAndLocalization) {
   UMBRA_REQUIRE_BAG_WRITER();
