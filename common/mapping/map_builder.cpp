@@ -290,22 +290,6 @@ void Builder::select_map_frames() {
   }
 }
 
-// The frames of a vector, copied one at a time (the network frees those it no longer needs).
-class VectorFeed : public FrameFeed {
- public:
-  explicit VectorFeed(const std::vector<KeyFrame>& frames) : frames_(frames) {}
-  bool next(KeyFrame* out) override {
-    if (next_ >= frames_.size()) return false;
-    *out = frames_[next_++];
-    return true;
-  }
-  std::size_t expected() const override { return frames_.size(); }
-
- private:
-  const std::vector<KeyFrame>& frames_;
-  std::size_t next_ = 0;
-};
-
 MappingResult Builder::run() {
   auto t0 = Clock::now();
   initialise();
