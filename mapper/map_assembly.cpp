@@ -56,47 +56,55 @@ std::string fixed(double v, int decimals) {
 }
 }  // namespace
 
+namespace {
+
+// One row of frame_pose_table: frame f with `points` points.
+io::PoseRow frame_row(const MapFrame& f, std::size_t points, const geo::LocalFrame& frame, bool georeferenced) {
+  io::PoseRow row;
+  row.timestamp_s = f.timestamp_s;
+  row.pose = f.pose;
+  if (georeferenced) {
+    const GeodeticPoint g = frame.to_geodetic(Eigen::Vector2d(f.pose.x, f.pose.y));
+    row.latitude_deg = g.latitude_deg, row.longitude_deg = g.longitude_deg;
+  }
+  row.extra = {std::to_string(f.id), fixed(std::sqrt(std::max(0.0, f.covariance(0, 0))), 4),
+               fixed(std::sqrt(std::max(0.0, f.covariance(1, 1))), 4),
+               fixed(std::sqrt(std::max(0.0, f.covariance(2, 2))), 6), std::to_string(points),
+               std::to_string(f.drive)};
+  return row;
+}
+
+const std::vector<std::string> kFrameColumns = {"frame_id", "sigma_x", "sigma_y", "sigma_heading", "points", "drive"};
+
+}  // namespace
+
 io::PoseTable frame_pose_table(const Map& map) {
   io::PoseTable table;
-  table.extra_columns = {"frame_id", "sigma_x", "sigma_y", "sigma_heading", "points", "drive"};
+  table.extra_columns = kFrameColumns;
   const geo::LocalFrame frame(map.origin);
-  for (const MapFrame& f : map.frames) {
-    io::PoseRow row;
-    row.timestamp_s = f.timestamp_s;
-    row.pose = f.pose;
-    if (map.georeferenced) {
-      const GeodeticPoint g = frame.to_geodetic(Eigen::Vector2d(f.pose.x, f.pose.y));
-      row.latitude_deg = g.latitude_deg, row.longitude_deg = g.longitude_deg;
-    }
-    row.extra = {std::to_string(f.id), fixed(std::sqrt(std::max(0.0, f.covariance(0, 0))), 4),
-                 fixed(std::sqrt(std::max(0.0, f.covariance(1, 1))), 4),
-                 fixed(std::sqrt(std::max(0.0, f.covariance(2, 2))), 6), std::to_string(f.scan.size()),
-                 std::to_string(f.drive)};
-    table.rows.push_back(std::move(row));
-  }
+  for (const MapFrame& f : map.frames) table.rows.push_back(frame_row(f, f.scan.size(), frame, map.georeferenced));
   return table;
 }
 
-io::PoseTable every_frame_table(const std::vector<mapping::FinalFramePose>& frames,
-                                const std::vector<Eigen::Matrix3d>& map_covariances, bool georeferenced,
-                                const GeodeticPoint& origin) {
-  Map light;  // the frames' poses only, no scans
-  light.georeferenced = georeferenced;
-  light.origin = origin;
-  std::size_t slot = 0;
+io::PoseTable every_frame_table(const std::vector<mapping::FinalFramePose>& frames, const Map& map) {
+  io::PoseTable table;
+  table.extra_columns = kFrameColumns;
+  table.extra_columns.push_back("map_frame");
+  const geo::LocalFrame frame(map.origin);
+  std::size_t slot = 0;  // the map's frames are the map frames among `frames`, in order
   for (std::size_t k = 0; k < frames.size(); ++k) {
+    const bool in_map = frames[k].map_frame && slot < map.frames.size();
+    const MapFrame* held = in_map ? &map.frames[slot++] : nullptr;
     MapFrame f;
     f.id = static_cast<std::uint32_t>(k);
     f.timestamp_s = frames[k].timestamp_s;
     f.pose = frames[k].pose;
-    f.covariance = Eigen::Matrix3d::Zero();
-    if (frames[k].map_frame && slot < map_covariances.size()) f.covariance = map_covariances[slot++];
+    f.covariance = held ? held->covariance : Eigen::Matrix3d::Zero();
     f.drive = static_cast<std::uint32_t>(frames[k].drive);
-    light.frames.push_back(std::move(f));
+    io::PoseRow row = frame_row(f, held ? held->scan.size() : 0, frame, map.georeferenced);
+    row.extra.push_back(frames[k].map_frame ? "1" : "0");
+    table.rows.push_back(std::move(row));
   }
-  io::PoseTable table = frame_pose_table(light);
-  table.extra_columns.push_back("map_frame");
-  for (std::size_t k = 0; k < frames.size(); ++k) table.rows[k].extra.push_back(frames[k].map_frame ? "1" : "0");
   return table;
 }
 

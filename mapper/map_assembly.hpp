@@ -29,11 +29,10 @@ Map assemble_map(std::vector<mapping::KeyFrame>* frames, const FramePoses& poses
 /// drive (the 0-based index of the frame's drive: its --log, after the drives of an --update map).
 io::PoseTable frame_pose_table(const Map& map);
 
-/// One row per input frame, map frames and revisits alike (mapping::MappingResult::every_frame,
-/// `map_covariances` the map frames' in order): the columns of frame_pose_table (a revisit's
-/// sigmas and points 0), frame_id the frame's index in the input, then map_frame (1 or 0).
-io::PoseTable every_frame_table(const std::vector<mapping::FinalFramePose>& frames,
-                                const std::vector<Eigen::Matrix3d>& map_covariances, bool georeferenced,
-                                const GeodeticPoint& origin);
+/// One row per input frame, map frames and revisits alike (mapping::MappingResult::every_frame;
+/// `map` the map assembled from its map frames, in order): the columns of frame_pose_table
+/// with frame_id the frame's index in the input and a revisit's sigmas and points 0, then
+/// map_frame (1 or 0).
+io::PoseTable every_frame_table(const std::vector<mapping::FinalFramePose>& frames, const Map& map);
 
 }  // namespace umbra::mapper

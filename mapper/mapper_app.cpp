@@ -302,7 +302,7 @@ int run(int argc, char** argv) {
   std::fprintf(stderr, "mapper: wrote %s (%zu frames)\n", a.out.c_str(), map.frames.size());
   if (!a.poses.empty()) io::write_pose_csv(a.poses, frame_pose_table(map)), std::fprintf(stderr, "mapper: wrote %s\n", a.poses.c_str());
   if (!a.all_poses.empty() && result) {
-    io::write_pose_csv(a.all_poses, every_frame_table(result->every_frame, result->covariances, map.georeferenced, map.origin));
+    io::write_pose_csv(a.all_poses, every_frame_table(result->every_frame, map));
     std::fprintf(stderr, "mapper: wrote %s\n", a.all_poses.c_str());
   }
   if (!a.dead_reckoning.empty() && !dead_reckoning.empty()) {

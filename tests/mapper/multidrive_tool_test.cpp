@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "io/map_file.hpp"
+#include "io/pose_file.hpp"
 #include "mapper/block_drive_log.hpp"
 #include "support/synthetic_world.hpp"
 
@@ -115,6 +117,37 @@ TEST_F(MultiDrive, TwoLogsMakeOneMapThatKnowsItsDrives) {
   const Exit i = run("umbra-map", "info " + p("ab.map"));
   ASSERT_EQ(i.code, 0) << i.err;
   EXPECT_NE(slurp(dir_ / "stdout.txt").find("drives         2"), std::string::npos);
+}
+
+// --all-poses: one row per frame of both drives; its map-frame rows are the --poses rows
+// (same pose, sigmas, points and drive), a revisit's sigmas and points 0.
+TEST_F(MultiDrive, AllPosesHoldEveryFrameAndTheMapFramesAsPosesHasThem) {
+  const Exit e = run("mapper", mapper("--log " + p("a.log") + " --log " + p("b.log") + " --out " + p("all.map") +
+                                      " --poses " + p("all-map.csv") + " --all-poses " + p("all-frames.csv")));
+  ASSERT_EQ(e.code, 0) << e.err;
+  const io::PoseTable map_rows = io::read_pose_csv(p("all-map.csv"));
+  const io::PoseTable every = io::read_pose_csv(p("all-frames.csv"));
+  ASSERT_EQ(every.extra_columns.size(), map_rows.extra_columns.size() + 1);
+  EXPECT_EQ(every.extra_columns.back(), "map_frame");
+  const std::size_t points = 4, drive = 5;  // frame_id, sigma_x, sigma_y, sigma_heading, points, drive
+  ASSERT_EQ(map_rows.extra_columns.at(points), "points");
+  std::size_t slot = 0, of_drive[2] = {0, 0};
+  for (const io::PoseRow& row : every.rows) {
+    ++of_drive[std::stoi(row.extra.at(drive)) == 0 ? 0 : 1];
+    if (row.extra.back() == "0") {
+      EXPECT_EQ(row.extra.at(1), "0.0000");
+      EXPECT_EQ(row.extra.at(points), "0");
+      continue;
+    }
+    ASSERT_LT(slot, map_rows.rows.size());
+    const io::PoseRow& m = map_rows.rows[slot++];
+    EXPECT_NEAR(row.timestamp_s, m.timestamp_s, 1e-6);
+    EXPECT_LT(std::hypot(row.pose.x - m.pose.x, row.pose.y - m.pose.y), 1e-4);
+    for (std::size_t c = 1; c < m.extra.size(); ++c) EXPECT_EQ(row.extra.at(c), m.extra.at(c)) << "column " << c;
+  }
+  EXPECT_EQ(slot, map_rows.rows.size());
+  EXPECT_GT(of_drive[0], 200u);
+  EXPECT_GT(of_drive[1], 100u);  // the second drive is there even where it only revisits
 }
 
 TEST_F(MultiDrive, OneLogWritesAVersion1MapWithDriveZeroInThePoses) {
