@@ -64,19 +64,21 @@ Estimate load_estimate(const std::string& label, const std::string& path, const 
   e.source = geodetic ? PositionSource::kGeodetic : PositionSource::kLocalXY;
   const geo::LocalFrame frame(origin);
   const int status = status_column(table);
-  for (io::PoseRow row : table.rows) {
-    if (without_heading(row, status)) row.pose.heading = std::numeric_limits<double>::quiet_NaN(), ++e.rows_without_heading;
-    if (!geodetic) {
-      e.poses.push_back({row.timestamp_s, row.pose});
+  for (const io::PoseRow& row : table.rows) {
+    if (geodetic && !has_geodetic(row)) {
+      ++e.rows_without_geodetic;
       continue;
     }
-    if (!has_geodetic(row)) {
-      ++e.rows_without_geodetic;
+    const bool no_heading = without_heading(row, status);
+    e.rows_without_heading += no_heading ? 1 : 0;
+    const double heading = no_heading ? std::numeric_limits<double>::quiet_NaN() : row.pose.heading;
+    if (!geodetic) {
+      e.poses.push_back({row.timestamp_s, Pose2(row.pose.x, row.pose.y, heading)});
       continue;
     }
     // The row's altitude is unknown; the origin's is used (its effect on east/north is negligible).
     const Eigen::Vector3d enu = frame.to_enu({row.latitude_deg, row.longitude_deg, origin.altitude_m});
-    e.poses.push_back({row.timestamp_s, Pose2(enu.x(), enu.y(), row.pose.heading)});
+    e.poses.push_back({row.timestamp_s, Pose2(enu.x(), enu.y(), heading)});
   }
   return e;
 }
