@@ -25,23 +25,29 @@ filter::MotionNoiseConfig FrontEnd::inflated_noise() const {
   return n;
 }
 
-// The frames within local_map_path_m of path behind `last` (at most
-// local_map_max_frames), in the coordinates of `last`, placed by the current estimate.
-registration::ReferenceScan FrontEnd::local_map(const Network& network, int last) const {
+registration::ReferenceScan local_map(const std::vector<KeyFrame>& frames, const std::vector<Pose2>& poses,
+                                      const std::vector<double>& travel, int last, double path_m, int max_frames) {
   ScanPoints merged;
-  const Pose2 inv = network.pose(last).inverse();
+  const auto at = [](int j) { return static_cast<std::size_t>(j); };
+  const Pose2 inv = poses[at(last)].inverse();
   int used = 0;
-  for (int j = last; j >= 0 && used < std::max(1, config_.local_map_max_frames); --j, ++used) {
-    if (j < last && network.travel(last) - network.travel(j) > config_.local_map_path_m) break;
-    if (network.frame(j).drive != network.frame(last).drive) break;  // only the same drive
-    const Pose2 rel = inv * network.pose(j);
-    const ScanPoints& s = network.frame(j).scan;
+  for (int j = last; j >= 0 && used < std::max(1, max_frames); --j, ++used) {
+    if (j < last && travel[at(last)] - travel[at(j)] > path_m) break;
+    if (frames[at(j)].drive != frames[at(last)].drive) break;  // only the same drive
+    const Pose2 rel = inv * poses[at(j)];
+    const ScanPoints& s = frames[at(j)].scan;
     for (std::size_t p = 0; p < s.size(); ++p) {
       merged.points.push_back(rel.transform(s.points[p]));
       merged.normals.push_back(rel.rotate(s.normals[p]));
     }
   }
   return registration::ReferenceScan(std::move(merged));
+}
+
+// The local map behind `last`, placed by the current estimate.
+registration::ReferenceScan FrontEnd::local_map(const Network& network, int last) const {
+  return mapping::local_map(network.frames(), network.poses(), network.travels(), last, config_.local_map_path_m,
+                            config_.local_map_max_frames);
 }
 
 bool FrontEnd::fallback(const registration::ReferenceScan& reference, int j, int k,

@@ -53,6 +53,12 @@ struct SequentialConfig {
   bool light_revisits = true;
 };
 
+/// The local map behind frame `last`: the scans of `last` and its predecessors of the same
+/// drive within path_m of path (`travel`) behind it, at most max_frames (at least 1),
+/// placed by `poses`, in the coordinates of `last`.
+registration::ReferenceScan local_map(const std::vector<KeyFrame>& frames, const std::vector<Pose2>& poses,
+                                      const std::vector<double>& travel, int last, double path_m, int max_frames);
+
 struct FrontEndStats {
   ConstraintCounts sequential;
   std::size_t fallback_searches = 0;  ///< sequential matches that failed from the odometry guess

@@ -81,6 +81,7 @@ class Network {
   /// Path length from the first frame to frame k along the estimate.
   double travel(int k) const { return travel_at_[static_cast<std::size_t>(k)]; }
   void set_travel(int k, double metres) { travel_at_[static_cast<std::size_t>(k)] = metres; }
+  const std::vector<double>& travels() const { return travel_at_; }
 
   std::vector<Link>& links() { return links_; }
   const std::vector<Link>& links() const { return links_; }

@@ -63,23 +63,6 @@ void write_row(std::FILE* out, const Row& r, const std::vector<Pose2>& truth, co
                r.odometry.y - t.y, umbra::angle_diff(r.odometry.heading, t.heading), t.x, t.y);
 }
 
-// The frames within path_m behind `last` placed by `poses`, in last's coordinates.
-registration::ReferenceScan local_map(const std::vector<mapping::KeyFrame>& frames, const std::vector<Pose2>& poses,
-                                      const std::vector<double>& travel, int last, double path_m, int max_frames) {
-  umbra::ScanPoints merged;
-  const Pose2 inv = poses[static_cast<std::size_t>(last)].inverse();
-  for (int j = last, used = 0; j >= 0 && used < max_frames; --j, ++used) {
-    if (j < last && travel[static_cast<std::size_t>(last)] - travel[static_cast<std::size_t>(j)] > path_m) break;
-    const Pose2 rel = inv * poses[static_cast<std::size_t>(j)];
-    const auto& s = frames[static_cast<std::size_t>(j)].scan;
-    for (std::size_t p = 0; p < s.size(); ++p) {
-      merged.points.push_back(rel.transform(s.points[p]));
-      merged.normals.push_back(rel.rotate(s.normals[p]));
-    }
-  }
-  return registration::ReferenceScan(std::move(merged));
-}
-
 int run(int argc, char** argv) {
   std::string log, truth_path, out_path;
   std::vector<std::string> configs, sets;
@@ -171,7 +154,7 @@ int run(int argc, char** argv) {
       }
       // The local map placed by the truth, registered from the odometry guess.
       const registration::ReferenceScan lm =
-          local_map(frames, truth, travel, k - 1, mc.sequential.local_map_path_m, mc.sequential.local_map_max_frames);
+          mapping::local_map(frames, truth, travel, k - 1, mc.sequential.local_map_path_m, mc.sequential.local_map_max_frames);
       const registration::IcpPrior prior = mapping::odometry_prior(
           frames[static_cast<std::size_t>(k - 1)].odometry, frames[static_cast<std::size_t>(k)].odometry, mc.odometry_noise);
       const registration::IcpResult c = registration::align(lm, frames[static_cast<std::size_t>(k)].scan, prior, mc.icp);
