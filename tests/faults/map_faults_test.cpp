@@ -75,9 +75,12 @@ std::vector<std::string> temporaries(const std::string& dir) {
 
 // The mapper rewrites an existing map (same log under another name, so the new map's
 // provenance differs) and is killed with SIGKILL at spread-out moments of its run, and
-// once as soon as its temporary file appears (mid-write). After every kill the old map
-// must be byte-identical and still load. Finally an uninterrupted run must replace it,
-// which shows the test would see a changed file.
+// once as soon as its temporary file appears (mid-write). After every kill the map at the
+// path must be whole: byte-identical to the old one, or, when the kill landed after the
+// rename (while the mapper was syncing the directory or exiting), byte-identical to the
+// new one an uninterrupted run writes (the mapper is deterministic). Never anything else.
+// Finally an uninterrupted run must replace the old map, which shows the test would see a
+// changed file.
 TEST(MapperKilledMidWrite, PreviousMapStaysIntactAndLoads) {
   const StreetBaseline& s = street();
   ASSERT_FALSE(HasFailure());
@@ -93,11 +96,13 @@ TEST(MapperKilledMidWrite, PreviousMapStaysIntactAndLoads) {
   // it, and kills timed by a slower run's clock land after a faster run has finished.
   const RunResult clean = run(argv);
   expect_success(clean);
+  const std::string after = read_text(target);
+  ASSERT_FALSE(after == before) << "the clean run did not replace the map";
   fs::copy_file(s.map, target, fs::copy_options::overwrite_existing);
   ASSERT_EQ(read_text(target), before);
   // Fractions of the clean run's time; < 0: kill when the temporary map file appears.
   const std::vector<double> moments = {0.1, 0.3, 0.5, 0.7, 0.85, 0.95, 1.0, -1.0, -1.0};
-  int killed = 0, mid_write = 0, finished = 0;
+  int killed = 0, mid_write = 0, finished = 0, after_rename = 0;
   for (const double f : moments) {
     Child child(argv, dir + "out.txt", dir + "err.txt");
     if (f >= 0) {
@@ -113,10 +118,15 @@ TEST(MapperKilledMidWrite, PreviousMapStaysIntactAndLoads) {
     if (r.signal == SIGKILL) {
       ++killed;
       mid_write += !left.empty();
-      EXPECT_TRUE(read_text(target) == before) << "the previous map changed after a kill at " << r.seconds << " s";
+      const std::string now = read_text(target);
+      const bool replaced = now == after;
+      after_rename += replaced;
+      EXPECT_TRUE(now == before || replaced)
+          << "after a kill at " << r.seconds << " s the map is neither the previous one nor the new one";
       Map map;
       EXPECT_NO_THROW(map = io::read_map(target)) << "after a kill at " << r.seconds << " s";
       EXPECT_EQ(map.frames.size(), frames_before);
+      if (replaced) fs::copy_file(s.map, target, fs::copy_options::overwrite_existing);
     } else {  // it finished first: the map must be the complete new one
       ++finished;
       expect_success(r);
@@ -126,13 +136,15 @@ TEST(MapperKilledMidWrite, PreviousMapStaysIntactAndLoads) {
     for (const auto& t : left) fs::remove(t);  // the dead writer's; nothing else removes them
   }
   report("mapper killed mid-write", std::to_string(killed) + " kills (" + std::to_string(mid_write) +
-                                        " while the temporary map was being written), " + std::to_string(finished) +
-                                        " runs finished before the kill; the previous map intact after every kill");
+                                        " while the temporary map was being written, " + std::to_string(after_rename) +
+                                        " after the new map had replaced the old), " + std::to_string(finished) +
+                                        " runs finished before the kill; the map whole after every kill");
   EXPECT_GE(killed, 6);
+  EXPECT_GE(killed - after_rename, 5) << "too few kills landed before the rename to test the previous map";
   EXPECT_GE(mid_write, 1) << "no kill landed while the map was being written";
   const RunResult r = run(argv);
   expect_success(r);
-  EXPECT_FALSE(read_text(target) == before) << "an uninterrupted run did not replace the map";
+  EXPECT_TRUE(read_text(target) == after) << "an uninterrupted run did not write the clean run's map";
   EXPECT_EQ(io::read_map(target).frames.size(), frames_before);
   EXPECT_TRUE(temporaries(dir).empty());
 }
