@@ -54,9 +54,6 @@ std::string fixed(double v, int decimals) {
   std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
   return buf;
 }
-}  // namespace
-
-namespace {
 
 // One row of frame_pose_table: frame f with `points` points.
 io::PoseRow frame_row(const MapFrame& f, std::size_t points, const geo::LocalFrame& frame, bool georeferenced) {

@@ -355,26 +355,6 @@ MappingResult Builder::run() {
 
 }  // namespace detail
 
-namespace {
-
-// The frames of a vector, copied one at a time (the network frees those it no longer needs).
-class VectorFeed : public FrameFeed {
- public:
-  explicit VectorFeed(const std::vector<KeyFrame>& frames) : frames_(frames) {}
-  bool next(KeyFrame* out) override {
-    if (next_ >= frames_.size()) return false;
-    *out = frames_[next_++];
-    return true;
-  }
-  std::size_t expected() const override { return frames_.size(); }
-
- private:
-  const std::vector<KeyFrame>& frames_;
-  std::size_t next_ = 0;
-};
-
-}  // namespace
-
 MappingResult build_map(const std::vector<KeyFrame>& frames, const std::vector<GpsObservation>& gps,
                         const MappingConfig& config, const ProgressCallback& progress) {
   return build_map(frames, gps, {}, config, progress);

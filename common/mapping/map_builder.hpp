@@ -68,6 +68,23 @@ class FrameFeed {
   virtual std::size_t expected() const { return 0; }
 };
 
+/// The frames of a vector, copied one at a time (the build frees those it no longer needs);
+/// the vector must outlive the feed.
+class VectorFeed : public FrameFeed {
+ public:
+  explicit VectorFeed(const std::vector<KeyFrame>& frames) : frames_(frames) {}
+  bool next(KeyFrame* out) override {
+    if (next_ >= frames_.size()) return false;
+    *out = frames_[next_++];
+    return true;
+  }
+  std::size_t expected() const override { return frames_.size(); }
+
+ private:
+  const std::vector<KeyFrame>& frames_;
+  std::size_t next_ = 0;
+};
+
 /// What a streamed build needs before its first frame: how many drives, and (several
 /// drives) the timeline their frames and fixes go on (drives.hpp).
 struct StreamLayout {

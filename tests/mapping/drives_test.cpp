@@ -256,21 +256,6 @@ TEST(Drives, EveryFrameOfADriveThatOnlyRevisitsHasItsFinalPose) {
   EXPECT_LT(rmse(poses, all.truth, na, all.frames.size()), 0.05);  // drive 1's revisits are on the truth too
 }
 
-/// Hands out the frames one at a time.
-class Feed : public FrameFeed {
- public:
-  explicit Feed(const std::vector<KeyFrame>& frames) : frames_(frames) {}
-  bool next(KeyFrame* out) override {
-    if (next_ >= frames_.size()) return false;
-    *out = frames_[next_++];
-    return true;
-  }
-
- private:
-  const std::vector<KeyFrame>& frames_;
-  std::size_t next_ = 0;
-};
-
 // An updated map can hold a drive with no frames (all of them only revisited): the frames
 // skip its number when the layout names it frameless, and it is no part apart.
 TEST(Drives, ADriveWithoutFramesIsSkippedWhenTheLayoutNamesIt) {
@@ -280,12 +265,12 @@ TEST(Drives, ADriveWithoutFramesIsSkippedWhenTheLayoutNamesIt) {
   StreamLayout layout;
   layout.drives = 3;
   layout.timeline = make_timeline(all.frames, all.gps, 3, timeline_gap_s(GpsAnchorConfig{}));
-  Feed unnamed(all.frames);
+  VectorFeed unnamed(all.frames);
   const MappingResult bad = build_map(unnamed, all.gps, {}, layout, every_frame());
   EXPECT_FALSE(bad.ok);
   EXPECT_NE(bad.message.find("follows drive 0"), std::string::npos) << bad.message;
   layout.frameless_drives = {1};
-  Feed named(all.frames);
+  VectorFeed named(all.frames);
   const MappingResult r = build_map(named, all.gps, {}, layout, every_frame());
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_TRUE(r.drive_parts.connected());
