@@ -143,6 +143,10 @@ network:
   robust_scale: 3.0
   # registration constraints further than this from the solution are dropped and the map solved again [sigma] ([0.1, 1e+06])
   max_mahalanobis: 4.0
+  # the solves before the final one (loops, robust, dense, calibration) stop once no pose moves more than this ... [m] ([1e-12, 1.0])
+  working_convergence_m: 1e-04
+  # ... nor turns more than this [deg] ([1e-12, 10.0])
+  working_convergence_deg: 0.001
   # rescale the registration covariances to their residuals (variance components; the frames' covariances also by the residuals' redundancy) (true | false)
   calibrate_covariances: true
   # variance component rounds at most [count] ([0.0, 20.0])

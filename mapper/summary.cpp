@@ -117,9 +117,9 @@ std::string format_summary(const CollectedDrive& d, const mapping::MappingResult
                   g.implied_shift_m);
   }
   s += format("  optimiser  %d Lu-Milios rounds (%s), %zu incremental solves while closing loops (%.2f s) and %zu of the "
-              "last frames only (%.2f s)\n",
+              "last frames only (%.2f s); %zu rounds of the whole network before the final solve\n",
               f.rounds, f.converged ? "converged" : "NOT converged", r->incremental_solves, r->incremental_solve_s,
-              r->local_solves, r->local_solve_s);
+              r->local_solves, r->local_solve_s, r->working_rounds);
   for (std::size_t k = 0; k < f.round_stats.size(); ++k) {
     const auto& rs = f.round_stats[k];
     s += format("    round %zu  chi2 %.6g -> %.6g   largest update %.3g m, %.3g deg   %.3f s\n", k + 1, rs.chi2_before,

@@ -144,6 +144,10 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
         "Cauchy kernel scale on registration constraints");
   p.add(k + "max_mahalanobis", &c.max_mahalanobis, {0.1, 1e6}, "sigma",
         "registration constraints further than this from the solution are dropped and the map solved again");
+  p.add(k + "working_convergence_m", &c.working_convergence_m, {1e-12, 1.0}, "m",
+        "the solves before the final one (loops, robust, dense, calibration) stop once no pose moves more than this ...");
+  p.add(k + "working_convergence_deg", &c.working_convergence_deg, {1e-12, 10.0}, "deg",
+        "... nor turns more than this");
   p.add(k + "calibrate_covariances", &c.calibration.enabled,
         "rescale the registration covariances to their residuals (variance components; the frames' covariances also by the residuals' redundancy)");
   p.add(k + "calibration_rounds", &c.calibration.rounds, {0, 20}, "count", "variance component rounds at most");

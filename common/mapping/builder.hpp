@@ -82,6 +82,8 @@ class Builder {
   /// Nodes below `first_free` are held where they are.
   optimization::OptimizationResult solve(int node_limit, Solve mode, int first_free = 0);
   optimization::OptimizationResult solve_local(int node_limit, int first_free);
+  /// The optimiser's configuration of a solve: the working tolerances unless `final`.
+  optimization::OptimizerConfig working_optimizer(bool final) const;
   void count_incremental_solve(bool local, double wall_s, double cpu_s);
   bool gps_between(int first, int last) const;  // a fix near frames [first, last] in time
   int first_free(int k, const std::vector<Link>& closures);

@@ -53,6 +53,11 @@ struct MappingConfig {
   /// Frames with a pose prior (an earlier map's, mapper --update): their stored poses as
   /// odometry constraints between consecutive frames.
   bool odometry_between_prior_frames = false;
+  /// The solves before the final one (while closing loops, the robust, dense-pass and
+  /// calibration solves) find outliers and variance factors, not the map: they stop once
+  /// no pose moves more than this (the final solve converges to optimizer's tolerances).
+  double working_convergence_m = 1e-4;
+  double working_convergence_deg = 1e-3;
 };
 
 /// Frames one at a time, in build_map's order (drives 0, 1, ... in turn, each drive's
@@ -188,6 +193,9 @@ struct MappingResult {
   /// that every drive can be scored, also one whose frames all revisit (mapper --all-poses).
   /// A ghost is placed again by its closures on the final poses of its map frames.
   std::vector<FinalFramePose> every_frame;
+  /// Lu-Milios rounds of the whole-network solves before the final one (the robust,
+  /// dense-pass and calibration solves, and while closing loops).
+  std::size_t working_rounds = 0;
 };
 
 MappingResult build_map(const std::vector<KeyFrame>& frames, const std::vector<GpsObservation>& gps,

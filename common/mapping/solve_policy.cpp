@@ -4,6 +4,7 @@
 #include <chrono>
 #include <utility>
 
+#include "core/angles.hpp"
 #include "core/cpu_time.hpp"
 
 namespace umbra::mapping::detail {
@@ -70,7 +71,7 @@ optimization::OptimizationResult Builder::solve_local(int node_limit, int first_
                        registration ? optimization::RobustKernel::cauchy(config_.robust_scale)
                                     : optimization::RobustKernel::none());
   }
-  optimization::OptimizerConfig oc = config_.optimizer;
+  optimization::OptimizerConfig oc = working_optimizer(false);
   for (std::size_t n = 0; n < node_of.size(); ++n)
     if (node_of[n] < first_free || role(node_of[n]) == Role::kGhost) oc.fixed_nodes.push_back(static_cast<int>(n));
   oc.compute_covariances = false;
@@ -79,6 +80,14 @@ optimization::OptimizationResult Builder::solve_local(int node_limit, int first_
   if (r.ok())
     for (std::size_t n = 0; n < node_of.size(); ++n) network_.pose(node_of[n]) = r.poses[n];
   return r;
+}
+
+optimization::OptimizerConfig Builder::working_optimizer(bool final) const {
+  optimization::OptimizerConfig oc = config_.optimizer;
+  if (final) return oc;
+  oc.convergence_translation_m = std::max(oc.convergence_translation_m, config_.working_convergence_m);
+  oc.convergence_heading_rad = std::max(oc.convergence_heading_rad, deg_to_rad(config_.working_convergence_deg));
+  return oc;
 }
 
 bool Builder::gps_between(int first, int last) const {
@@ -130,7 +139,7 @@ optimization::OptimizationResult Builder::solve(int node_limit, Solve mode, int 
   const GpsConstraintStats stats =
       add_gps_constraints(network_.frames(), gps, config_.gps, static_cast<std::size_t>(node_limit), &graph);
   if (final) result_.gps = stats;
-  optimization::OptimizerConfig oc = config_.optimizer;
+  optimization::OptimizerConfig oc = working_optimizer(final);
   // Ghosts have no links: held where the map placed them, they cost the solver nothing.
   for (int k = 0; k < node_limit; ++k)
     if (k < first_free || role(k) == Role::kGhost) oc.fixed_nodes.push_back(k);
@@ -146,6 +155,7 @@ optimization::OptimizationResult Builder::solve(int node_limit, Solve mode, int 
     if (!final) grid_.rebuild(map_frames_, network_.poses());  // the map frames moved
   }
   if (mode == Solve::kIncremental) count_incremental_solve(first_free > 0, seconds, process_cpu_s() - c0);
+  if (!final) result_.working_rounds += static_cast<std::size_t>(r.rounds);
   return r;
 }
 

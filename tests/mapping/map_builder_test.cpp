@@ -107,6 +107,31 @@ TEST(MapBuilder, RecoversTheTruePosesOfAGeoreferencedLoop) {
   for (const auto& c : r.covariances) EXPECT_GE(c.diagonal().minCoeff(), 0.0);
 }
 
+// The solves before the final one only find outliers and variance factors: stopped at a
+// tenth of a millimetre they take fewer rounds, and the final solve, converged to the
+// optimiser's own tolerances, lands where the strict working solves lead (same map).
+TEST(MapBuilder, LooserWorkingSolvesTakeFewerRoundsAndLeaveTheMap) {
+  const SyntheticDrive d = make_drive(true);
+  MappingConfig strict;
+  strict.working_convergence_m = strict.optimizer.convergence_translation_m;
+  strict.working_convergence_deg = rad_to_deg(strict.optimizer.convergence_heading_rad);
+  const MappingResult s = build_map(d.frames, d.gps, strict);
+  const MappingResult w = build_map(d.frames, d.gps, MappingConfig{});
+  ASSERT_TRUE(s.ok && w.ok) << s.message << w.message;
+  EXPECT_LT(w.working_rounds, s.working_rounds);
+  EXPECT_GT(w.working_rounds, 0u);
+  EXPECT_TRUE(w.final_solve.converged);
+  ASSERT_EQ(w.poses.size(), s.poses.size());
+  double worst_m = 0.0, worst_rad = 0.0;
+  for (std::size_t k = 0; k < w.poses.size(); ++k) {
+    worst_m = std::max(worst_m, translation_distance(w.poses[k], s.poses[k]));
+    worst_rad = std::max(worst_rad, heading_distance(w.poses[k], s.poses[k]));
+  }
+  EXPECT_LT(worst_m, 1e-3);
+  EXPECT_LT(rad_to_deg(worst_rad), 0.01);
+  EXPECT_LT(rmse(w.poses, truth_of_map_frames(d, w)), 0.05);
+}
+
 TEST(MapBuilder, WithoutGpsTheMapIsInTheOdometryFrameFromTheFirstPose) {
   const SyntheticDrive d = make_drive(false);
   const MappingResult r = build_map(d.frames, d.gps, MappingConfig{});
