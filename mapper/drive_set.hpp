@@ -27,6 +27,7 @@ struct DriveSet {
   std::vector<std::size_t> fixes_per_drive;    ///< accepted fixes
   std::vector<CollectedDrive> logs;            ///< statistics of each log read (frames moved out)
   std::size_t loaded_drives = 0;               ///< drives that came from the earlier map
+  bool stored_network = false;                 ///< ... held by the links it stored (map_update.hpp)
   int drives() const { return static_cast<int>(labels.size()); }
 };
 

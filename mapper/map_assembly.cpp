@@ -105,4 +105,39 @@ io::PoseTable every_frame_table(const std::vector<mapping::FinalFramePose>& fram
   return table;
 }
 
+void store_network(const mapping::MappingResult& result, Map* map) {
+  static_assert(static_cast<int>(mapping::NetworkEdge::Kind::kDense) == 3 && kMapLinkKinds == 4,
+                "MapLink::kind numbers the link kinds as mapping::NetworkEdge::Kind does");
+  std::vector<int> node(result.every_frame.size(), -1);
+  for (std::size_t s = 0; s < result.map_frames.size(); ++s) node[result.map_frames[s]] = static_cast<int>(s);
+  const std::size_t frames = result.map_frames.size();
+  map->visitors.clear();
+  map->links.clear();
+  for (std::size_t k : result.network_visitors) {
+    const mapping::FinalFramePose& f = result.every_frame[k];
+    node[k] = static_cast<int>(frames + map->visitors.size());
+    map->visitors.push_back({static_cast<std::uint32_t>(f.drive), f.timestamp_s, f.pose});
+  }
+  for (const mapping::Link& l : result.network_links) {
+    const int a = node[static_cast<std::size_t>(l.from)], b = node[static_cast<std::size_t>(l.to)];
+    if (a < 0 || b < 0 || l.kind == mapping::NetworkEdge::Kind::kGps) continue;
+    map->links.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b),
+                          static_cast<std::uint32_t>(l.kind), l.measurement, l.covariance});
+  }
+  // Each kept fix on the node nearest in time of its drive, by the odometry between.
+  map->fix_nodes.clear();
+  for (const MapFix& m : map->fixes) {
+    const mapping::FinalFramePose& at = result.every_frame[result.map_frames[m.frame]];
+    const Pose2 fix_odometry = at.odometry * m.offset;
+    std::size_t best = result.map_frames[m.frame];
+    for (std::size_t k = 0; k < result.every_frame.size(); ++k) {
+      const mapping::FinalFramePose& f = result.every_frame[k];
+      if (node[k] >= 0 && f.drive == at.drive &&
+          std::abs(f.timestamp_s - m.timestamp_s) < std::abs(result.every_frame[best].timestamp_s - m.timestamp_s))
+        best = k;
+    }
+    map->fix_nodes.push_back({static_cast<std::uint32_t>(node[best]), result.every_frame[best].odometry.between(fix_odometry)});
+  }
+}
+
 }  // namespace umbra::mapper

@@ -25,6 +25,10 @@ Map assemble_map(std::vector<mapping::KeyFrame>* frames, const FramePoses& poses
                  const GeodeticPoint& origin, const SensorMounting& mounting,
                  std::vector<std::pair<std::string, std::string>> provenance);
 
+/// The network of the solve (Map::visitors, Map::links: MappingResult::network_links over
+/// its map frames and network_visitors), for a later mapper --update.
+void store_network(const mapping::MappingResult& result, Map* map);
+
 /// One row per map frame: shared pose columns, then frame_id, sigma_x, sigma_y, sigma_heading, points,
 /// drive (the 0-based index of the frame's drive: its --log, after the drives of an --update map).
 io::PoseTable frame_pose_table(const Map& map);

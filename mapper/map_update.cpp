@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/angles.hpp"
+#include "mapping/drives.hpp"
 
 namespace umbra::mapper {
 namespace {
@@ -18,9 +19,63 @@ double position_information(const Eigen::Matrix3d& covariance, const UpdateConfi
   return c.llt().solve(Eigen::Matrix2d::Identity()).trace();
 }
 
+Eigen::Matrix3d floored(const Eigen::Matrix3d& c, const UpdateConfig& config) {
+  return mapping::prior_covariance(c, config.min_prior_sigma_m, deg_to_rad(config.min_prior_sigma_deg));
+}
+
+// The map's stored network: its frames and visitor nodes in each drive's time order, each
+// held by its stored links to the earlier ones; no priors, unless the map kept no fixes
+// to anchor it (then its first frame keeps its own).
+void add_stored_network(DriveSet* set, const Map& old, const UpdateConfig& config) {
+  const std::size_t frames = old.frames.size(), nodes = frames + old.visitors.size();
+  auto drive = [&](std::size_t n) { return n < frames ? old.frames[n].drive : old.visitors[n - frames].drive; };
+  auto time = [&](std::size_t n) { return n < frames ? old.frames[n].timestamp_s : old.visitors[n - frames].timestamp_s; };
+  std::vector<std::size_t> order(nodes);
+  for (std::size_t n = 0; n < nodes; ++n) order[n] = n;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return drive(a) != drive(b) ? drive(a) < drive(b) : time(a) < time(b);
+  });
+  std::vector<int> index(nodes);
+  for (std::size_t i = 0; i < nodes; ++i) index[order[i]] = static_cast<int>(i);
+  for (std::size_t n : order) {
+    mapping::FramePrior p;
+    p.frame = static_cast<int>(set->frames.size());
+    p.stored = true;
+    p.anchor = false;
+    if (n < frames) {
+      const MapFrame& f = old.frames[n];
+      set->frames.push_back({f.timestamp_s, f.pose, f.scan, static_cast<int>(f.drive)});
+      p.pose = f.pose;
+      p.covariance = floored(f.covariance, config);
+    } else {
+      const MapVisitor& v = old.visitors[n - frames];
+      set->frames.push_back({v.timestamp_s, v.pose, {}, static_cast<int>(v.drive)});
+      p.pose = v.pose;
+      p.visitor = true;
+    }
+    ++set->frames_per_drive[drive(n)];
+    set->priors.push_back(std::move(p));
+  }
+  for (const MapLink& l : old.links) {
+    const int a = index[l.from], b = index[l.to];
+    set->priors[static_cast<std::size_t>(std::max(a, b))].links.push_back(
+        {a, b, l.measurement, l.covariance, static_cast<mapping::NetworkEdge::Kind>(l.kind)});
+  }
+  if (old.fixes.empty()) set->priors[static_cast<std::size_t>(index[0])].anchor = true;
+  // The fixes on their nodes (a visitor's when it was nearest in time): as the run that
+  // made the map anchored them.
+  if (old.fix_nodes.size() == old.fixes.size() && set->gps.size() == old.fixes.size())
+    for (std::size_t i = 0; i < old.fixes.size(); ++i) {
+      const std::size_t n = old.fix_nodes[i].node;
+      const Pose2& node_pose = n < frames ? old.frames[n].pose : old.visitors[n - frames].pose;
+      set->gps[i].odometry = node_pose * old.fix_nodes[i].offset;
+    }
+  set->stored_network = true;
+}
+
 }  // namespace
 
-void add_old_map(DriveSet* set, const Map& old, const std::string& path, const UpdateConfig& config) {
+bool add_old_map(DriveSet* set, const Map& old, const std::string& path, const UpdateConfig& config) {
   std::size_t drives = std::max<std::size_t>(old.drives.size(), 1);
   for (const MapFrame& f : old.frames) drives = std::max<std::size_t>(drives, std::size_t{f.drive} + 1);
   set->mounting = old.mounting;
@@ -48,6 +103,8 @@ void add_old_map(DriveSet* set, const Map& old, const std::string& path, const U
   // Per drive, the sum of the frames' position information (the share's denominator)
   // and the anchors its priors are worth: prior_anchors per GPS window it kept, at least
   // prior_anchors.
+  set->loaded_drives = drives;
+  if (!old.links.empty()) return add_stored_network(set, old, config), true;
   std::vector<double> information(drives, 0.0), anchors(drives, config.prior_anchors);
   for (const MapFrame& f : old.frames) {
     ++set->frames_per_drive[f.drive];
@@ -69,7 +126,7 @@ void add_old_map(DriveSet* set, const Map& old, const std::string& path, const U
                            mapping::prior_covariance(std::max(scale, 1.0) * f.covariance, config.min_prior_sigma_m,
                                                      deg_to_rad(config.min_prior_sigma_deg))});
   }
-  set->loaded_drives = drives;
+  return false;
 }
 
 }  // namespace umbra::mapper

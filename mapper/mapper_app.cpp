@@ -133,9 +133,14 @@ DriveSet read_drives(const Args& a, const MapperConfig& config) {
   DriveSet set;
   if (!a.update.empty()) {
     const Map old = io::read_map(a.update);
-    add_old_map(&set, old, a.update, config.update);
-    std::fprintf(stderr, "mapper: %s: %zu map frames of %d drive%s, kept and held by their covariances\n",
-                 a.update.c_str(), old.frames.size(), set.drives(), set.drives() == 1 ? "" : "s");
+    if (add_old_map(&set, old, a.update, config.update))
+      std::fprintf(stderr, "mapper: %s: %zu map frames and %zu visitors of %d drive%s, held by the %zu links it stored\n",
+                   a.update.c_str(), old.frames.size(), old.visitors.size(), set.drives(), set.drives() == 1 ? "" : "s",
+                   old.links.size());
+    else
+      std::fprintf(stderr, "mapper: %s: %zu map frames of %d drive%s, kept and held by their covariances (the map "
+                           "stored no network: written without --keep-fixes or by an older mapper)\n",
+                   a.update.c_str(), old.frames.size(), set.drives(), set.drives() == 1 ? "" : "s");
     if (!old.georeferenced)
       std::fprintf(stderr, "mapper: WARNING %s is not georeferenced: a new drive's GPS cannot place it in that map\n",
                    a.update.c_str());
@@ -207,8 +212,9 @@ int run(int argc, char** argv) {
             &a.update);
   opt.value("out", "MAP", "map file to write (atomically) (required)", &a.out);
   opt.flag("keep-fixes",
-           "keep the GPS fixes in the map (always with several drives), so that a later --update anchors its "
-           "frames again as this run did",
+           "keep the GPS fixes and the network of links in the map (always with several drives), so that a later "
+           "--update solves this run's links again with the new drive's, anchored as this run was (about 0.7 MB "
+           "more per drive of 1,300 scans)",
            &a.keep_fixes);
   opt.value("poses", "CSV", "also write one row per map frame: timestamp,x,y,heading,latitude,longitude,...", &a.poses);
   opt.value("all-poses", "CSV",
@@ -293,7 +299,10 @@ int run(int argc, char** argv) {
                        drive.mounting, provenance_of(a, params, "optimised: Lu-Milios over ICP and GPS constraints"));
     dead_reckoning = result->initial_poses;
     if (drive.drives() > 1) map.drives = drive.labels;
-    if (drive.drives() > 1 || a.keep_fixes) map.fixes = map_fixes(kept);
+    if (drive.drives() > 1 || a.keep_fixes) {  // what a later --update needs
+      map.fixes = map_fixes(kept);
+      store_network(*result, &map);
+    }
     map.self_check = mapping::self_check(map, drive_gps_residuals(kept, result->poses, config.mapping.gps),
                                          config.self_check, revisit_frames(drive, *result));
   }

@@ -18,7 +18,9 @@ std::string cm(double m) { return std::isfinite(m) ? format("%.1f cm", 100.0 * m
 
 std::string format_drives(const DriveSet& set, const mapping::MappingResult* r) {
   std::string s = format("  drives     %d, each aligned by its own GPS", set.drives());
-  if (set.loaded_drives > 0) s += format(" (%zu from the map updated, held by their covariances)", set.loaded_drives);
+  if (set.loaded_drives > 0)
+    s += format(" (%zu from the map updated, held by %s)", set.loaded_drives,
+                set.stored_network ? "the links it stored" : "their covariances");
   s += "\n";
   for (int d = 0; d < set.drives(); ++d)
     s += format("    drive %d  %zu frames, %zu GPS fixes  %s\n", d, set.frames_per_drive[static_cast<std::size_t>(d)],

@@ -37,6 +37,37 @@ struct MapFix {
   Pose2 offset;  ///< the robot at the fix's time, in the robot frame at that map frame (odometry)
 };
 
+/// A frame of a drive that only revisited the map's places (no scan kept): a node of the
+/// map's stored network (optional GRPH section), so that mapper --update solves the old
+/// drives' links again as they were.
+struct MapVisitor {
+  std::uint32_t drive = 0;
+  double timestamp_s = 0.0;
+  Pose2 pose;  ///< map frame
+};
+
+/// A link of the map's stored network: between nodes `from` and `to`, where a node below
+/// the frame count is that map frame (index, not id) and node frames.size() + v is
+/// visitor v. As the network had it before the solve weighted it: the registration's own
+/// covariance (the solve's variance components scale it again).
+struct MapLink {
+  std::uint32_t from = 0;
+  std::uint32_t to = 0;
+  std::uint32_t kind = 0;  ///< 0 sequential, 1 odometry, 2 loop closure, 3 dense overlap
+  Pose2 measurement;       ///< pose of `to` in `from`
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();  ///< m^2, m rad, rad^2
+};
+inline constexpr std::uint32_t kMapLinkKinds = 4;
+
+/// Where a kept fix (Map::fixes, same order) sits in the stored network: the node nearest
+/// in time of its drive (map frame or visitor, numbered as MapLink's) and the robot at the
+/// fix's time in that node's robot frame (odometry), so that an update anchors the network
+/// as the run that made it did (a fix's map frame may lie far back when visitors follow).
+struct MapFixNode {
+  std::uint32_t node = 0;
+  Pose2 offset;
+};
+
 struct Map {
   bool georeferenced = false;  ///< false: odometry frame, origin meaningless
   GeodeticPoint origin;        ///< of the east/north map frame
@@ -54,6 +85,10 @@ struct Map {
   /// The fixes the map was anchored by (optional FIXS section): written for maps of
   /// several drives and on request (mapper --keep-fixes); empty otherwise.
   std::vector<MapFix> fixes;
+  /// The stored network (optional GRPH section): empty in maps that predate it.
+  std::vector<MapVisitor> visitors;
+  std::vector<MapLink> links;
+  std::vector<MapFixNode> fix_nodes;  ///< one per kept fix, with the network
 };
 
 }  // namespace umbra

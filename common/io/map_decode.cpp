@@ -112,7 +112,7 @@ class Decoder {
   /// found before the frames (inside them, the frame is the better answer).
   std::string overclaim_;
   bool seen_head_ = false, seen_provenance_ = false, seen_frames_ = false, seen_self_check_ = false;
-  bool seen_drives_ = false, seen_fixes_ = false;
+  bool seen_drives_ = false, seen_fixes_ = false, seen_graph_ = false;
   std::vector<std::uint32_t> drive_of_frame_;  ///< from DRIV (version 2), else every frame drive 0
   void parse_drives(const Section& s, const std::vector<std::uint8_t>& p);
 };
@@ -369,10 +369,11 @@ MapInfo Decoder::run() {
     if (!seen_head_ && s.tag != kTagHead)
       fail("section at byte " + n(s.start), "the first section must be HEAD, found '" + s.name() + "'");
     const bool known = s.tag == kTagHead || s.tag == kTagProvenance || s.tag == kTagFrames || s.tag == kTagEnd ||
-                       s.tag == kTagSelfCheck || s.tag == kTagDrives || s.tag == kTagFixes;
+                       s.tag == kTagSelfCheck || s.tag == kTagDrives || s.tag == kTagFixes || s.tag == kTagGraph;
     if ((s.tag == kTagHead && seen_head_) || (s.tag == kTagProvenance && seen_provenance_) ||
         (s.tag == kTagFrames && seen_frames_) || (s.tag == kTagSelfCheck && seen_self_check_) ||
-        (s.tag == kTagDrives && seen_drives_) || (s.tag == kTagFixes && seen_fixes_))
+        (s.tag == kTagDrives && seen_drives_) || (s.tag == kTagFixes && seen_fixes_) ||
+        (s.tag == kTagGraph && seen_graph_))
       fail(s.name(), "a second " + s.name() + " section at byte " + n(s.start));
     if (s.tag == kTagHead) {
       parse_head(read_payload(s));
@@ -384,6 +385,9 @@ MapInfo Decoder::run() {
     } else if (s.tag == kTagFixes) {
       info_.fixes = decode_fixes(read_payload(s), info_.frame_count, name_);
       seen_fixes_ = true;
+    } else if (s.tag == kTagGraph) {
+      decode_graph(read_payload(s), info_.frame_count, name_, &info_.visitors, &info_.links, &info_.fix_nodes);
+      seen_graph_ = true;
     } else if (s.tag == kTagDrives) {
       parse_drives(s, read_payload(s));
     } else if (s.tag == kTagFrames) {

@@ -17,10 +17,6 @@ std::size_t drive_count(const Map& map) {
   return std::max<std::size_t>(d, 1);
 }
 
-void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
-  for (int k = 0; k < 4; ++k) out.push_back(static_cast<std::uint8_t>(v >> (8 * k)));
-}
-
 }  // namespace
 
 bool has_drives(const Map& map) {

@@ -32,6 +32,7 @@ void validate_for_writing(const Map& map) {
     if (auto c = check_self_check(*map.self_check)) reject("", *c);
   if (auto c = check_drives(map)) reject("", *c);
   if (auto c = check_fixes(map)) reject("", *c);
+  if (auto c = check_graph(map)) reject("", *c);
   detail::FrameSequenceCheck sequence;
   for (std::size_t i = 0; i < map.frames.size(); ++i) {
     const MapFrame& f = map.frames[i];
@@ -165,9 +166,13 @@ std::vector<std::uint8_t> encode_map(const Map& map) {
   const std::string quality = map.self_check ? encode_self_check(*map.self_check) : std::string();
   const std::vector<std::uint8_t> drive_bytes = drives ? encode_drives(map) : std::vector<std::uint8_t>();
   const std::vector<std::uint8_t> fix_bytes = map.fixes.empty() ? std::vector<std::uint8_t>() : encode_fixes(map);
-  const std::size_t sections = 4 + (map.self_check ? 1 : 0) + (drives ? 1 : 0) + (map.fixes.empty() ? 0 : 1);
+  const bool graph = !map.links.empty();
+  const std::vector<std::uint8_t> graph_bytes = graph ? encode_graph(map) : std::vector<std::uint8_t>();
+  const std::size_t sections = 4 + (map.self_check ? 1 : 0) + (drives ? 1 : 0) + (map.fixes.empty() ? 0 : 1) +
+                               (graph ? 1 : 0);
   std::vector<std::uint8_t> out(magic.size() + sections * (kSectionHeaderBytes + kCrcBytes) + kHeadBytes + prov +
-                                quality.size() + drive_bytes.size() + fix_bytes.size() + frames + kEndBytes);
+                                quality.size() + drive_bytes.size() + fix_bytes.size() + graph_bytes.size() + frames +
+                                kEndBytes);
   Cursor c(out);
   c.raw(magic);
   put_section(c, kTagHead, kSectionCritical, kHeadBytes, [&] { put_head(c, map, point_count); });
@@ -179,6 +184,8 @@ std::vector<std::uint8_t> encode_map(const Map& map) {
     });
   if (!map.fixes.empty())
     put_section(c, kTagFixes, 0, fix_bytes.size(), [&] { c.raw(std::string(fix_bytes.begin(), fix_bytes.end())); });
+  if (graph)
+    put_section(c, kTagGraph, 0, graph_bytes.size(), [&] { c.raw(std::string(graph_bytes.begin(), graph_bytes.end())); });
   put_section(c, kTagFrames, kSectionCritical, frames, [&] {
     for (const MapFrame& f : map.frames) put_frame(c, f);
   });

@@ -79,6 +79,9 @@ Map assemble(MapInfo&& info, std::vector<MapFrame>&& frames, MapInfo* info_out) 
   map.self_check = info.self_check;
   map.drives = info.drive_labels;
   map.fixes = info.fixes;
+  map.visitors = info.visitors;
+  map.links = info.links;
+  map.fix_nodes = info.fix_nodes;
   if (info_out) *info_out = std::move(info);
   return map;
 }

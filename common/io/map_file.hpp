@@ -41,6 +41,9 @@ struct MapInfo {
   std::vector<std::string> drive_labels;
   std::vector<std::uint64_t> drive_frames;
   std::vector<MapFix> fixes;  ///< the FIXS section, when the file has one
+  std::vector<MapVisitor> visitors;  ///< the GRPH section, when the file has one
+  std::vector<MapLink> links;
+  std::vector<MapFixNode> fix_nodes;
 };
 
 /// The complete file in memory. Throws std::invalid_argument naming the frame and field

@@ -13,15 +13,6 @@ namespace {
 
 constexpr std::size_t kFixBytes = 4 + 9 * 8;
 
-void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
-  for (int k = 0; k < 4; ++k) out.push_back(static_cast<std::uint8_t>(v >> (8 * k)));
-}
-void put_f64(std::vector<std::uint8_t>& out, double v) {
-  std::uint64_t bits;
-  std::memcpy(&bits, &v, sizeof bits);
-  for (int k = 0; k < 8; ++k) out.push_back(static_cast<std::uint8_t>(bits >> (8 * k)));
-}
-
 /// Nothing when the fix is plausible, else the field and why not.
 MapCheck check_fix(const MapFix& f, std::uint64_t frame_count) {
   if (f.frame >= frame_count)

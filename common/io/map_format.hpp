@@ -32,6 +32,7 @@ inline constexpr std::uint32_t kTagEnd = make_tag("END ");
 inline constexpr std::uint32_t kTagSelfCheck = make_tag("QUAL");  ///< optional: the map's self-check
 inline constexpr std::uint32_t kTagDrives = make_tag("DRIV");  ///< version 2: the drive of every frame
 inline constexpr std::uint32_t kTagFixes = make_tag("FIXS");   ///< optional: the GPS fixes of the map
+inline constexpr std::uint32_t kTagGraph = make_tag("GRPH");   ///< optional: the stored network
 
 /// Section flag bit 0: a reader that does not know the tag must reject the file.
 inline constexpr std::uint32_t kSectionCritical = 1;
@@ -51,6 +52,16 @@ std::string tag_name(std::uint32_t tag);
 
 /// zlib CRC-32 (ISO-HDLC), continued from `crc` (0 to start).
 std::uint32_t crc32(std::uint32_t crc, const std::uint8_t* data, std::size_t n);
+
+// Little-endian appenders (the optional sections' payloads).
+inline void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+  for (int k = 0; k < 4; ++k) out.push_back(static_cast<std::uint8_t>(v >> (8 * k)));
+}
+inline void put_f64(std::vector<std::uint8_t>& out, double v) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  for (int k = 0; k < 8; ++k) out.push_back(static_cast<std::uint8_t>(bits >> (8 * k)));
+}
 
 // Little-endian writers into a buffer sized beforehand.
 inline void patch_u32(std::vector<std::uint8_t>& out, std::size_t at, std::uint32_t v) {
@@ -105,6 +116,16 @@ std::vector<std::uint8_t> encode_fixes(const Map& map);
 std::vector<MapFix> decode_fixes(const std::vector<std::uint8_t>& payload, std::uint64_t frame_count,
                                  const std::string& file);
 MapCheck check_fixes(const Map& map);
+
+/// The GRPH section (io/map_graph.cpp): u32 visitor count, per visitor u32 drive, f64
+/// timestamp, f64 x, y, heading (36 bytes); u32 link count, per link u32 from, u32 to,
+/// u32 kind, f64 x, y, heading of the measurement and its covariance's upper triangle as
+/// 6 f64 (xx xy xh yy yh hh): 84 bytes; u32 fix count, per kept fix u32 node, f64 x, y,
+/// heading of its offset (28 bytes).
+std::vector<std::uint8_t> encode_graph(const Map& map);
+void decode_graph(const std::vector<std::uint8_t>& payload, std::uint64_t frame_count, const std::string& file,
+                  std::vector<MapVisitor>* visitors, std::vector<MapLink>* links, std::vector<MapFixNode>* fix_nodes);
+MapCheck check_graph(const Map& map);
 
 /// What the decoder reads from: a file or memory, of a size known up front so that every
 /// length in the file can be checked against the bytes really there before allocating.

@@ -99,6 +99,11 @@ class Builder {
   bool prior_at(int k) const {
     return static_cast<std::size_t>(k) < has_prior_.size() && has_prior_[static_cast<std::size_t>(k)];
   }
+  std::vector<int> stored_;  // per frame: its FramePrior with `stored`, -1 for none
+  int stored_end_ = 0;       // the stored frames (an earlier map's network) lie below it
+  bool stored(int k) const { return static_cast<std::size_t>(k) < stored_.size() && stored_[static_cast<std::size_t>(k)] >= 0; }
+  /// A stored frame enters with its stored links and keeps its role (placement.cpp).
+  void place_stored(int k);
   const int drives_;
   const MappingConfig& config_;
   const ProgressCallback& progress_;

@@ -66,6 +66,13 @@ struct FramePrior {
   int frame = 0;
   Pose2 pose;
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
+  /// A frame of an earlier map that stored its network (mapper --update): held by the
+  /// stored `links` to earlier such frames (input frame indices; the registration's own
+  /// covariances), not registered again, and a pose prior only with `anchor`.
+  bool stored = false;
+  bool visitor = false;  ///< a stored frame that only revisited (no scan): no map frame
+  bool anchor = true;    ///< the prior enters the solve
+  std::vector<Link> links = {};
 };
 /// The covariance a prior can use: symmetric, with every variance at least the floor
 /// (a map made from a given trajectory stores zero covariances).

@@ -100,11 +100,12 @@ bool LoopCloser::confirm_pending(int k, Network* network) {
 }
 
 void LoopCloser::dense_pass(const std::vector<int>& pool, Network* network,
-                            const std::function<void(std::size_t, std::size_t)>& progress) {
+                            const std::function<void(std::size_t, std::size_t)>& progress, int first_new) {
   const std::size_t n = pool.size();
   for (std::size_t slot = 0; slot < n; ++slot) {
     const int k = pool[slot];
     if (progress) progress(slot, n);
+    if (k < first_new) continue;  // the candidates are earlier still: stored pairs
     CandidateQuery q;
     q.frame = k;
     q.last_candidate = k - loops_.min_index_gap;

@@ -93,9 +93,10 @@ class LoopCloser {
   void travelled(double metres) { travel_since_closure_m_ += metres; }
   void reset() { travel_since_closure_m_ = 0.0; }
   /// Registers every earlier map frame overlapping each map frame of `pool` under the
-  /// current estimate.
+  /// current estimate; frames below `first_new` (an earlier map's, whose links are
+  /// stored) are not registered with each other again.
   void dense_pass(const std::vector<int>& pool, Network* network,
-                  const std::function<void(std::size_t, std::size_t)>& progress);
+                  const std::function<void(std::size_t, std::size_t)>& progress, int first_new = 0);
   const LoopStats& stats() const { return stats_; }
 
  private:

@@ -50,6 +50,10 @@ Builder::Builder(FrameFeed& feed, const std::vector<GpsObservation>& gps, const 
   for (const auto& p : priors) last = std::max(last, p.frame);
   has_prior_.assign(static_cast<std::size_t>(last + 1), false);
   for (const auto& p : priors) has_prior_[static_cast<std::size_t>(p.frame)] = true;
+  stored_.assign(has_prior_.size(), -1);
+  for (std::size_t i = 0; i < priors.size(); ++i)
+    if (priors[i].stored)
+      stored_[static_cast<std::size_t>(priors[i].frame)] = static_cast<int>(i), stored_end_ = std::max(stored_end_, priors[i].frame + 1);
   frameless_.assign(static_cast<std::size_t>(drives_), false);
   for (int d : layout.frameless_drives)
     if (d >= 0 && d < drives_) frameless_[static_cast<std::size_t>(d)] = true;
@@ -114,7 +118,8 @@ bool Builder::check_drives() {
   if (drives_ <= 1) return true;
   std::vector<bool> anchored(static_cast<std::size_t>(drives_), false);
   for (const auto& g : gps_) anchored[static_cast<std::size_t>(g.drive)] = true;
-  for (const auto& p : priors_) anchored[static_cast<std::size_t>(network_.frame(p.frame).drive)] = true;
+  for (const auto& p : priors_)
+    if (p.anchor) anchored[static_cast<std::size_t>(network_.frame(p.frame).drive)] = true;
   result_.drive_parts = drive_parts(network_.frames(), network_.links(), anchored, drives_);
   DriveParts& parts = result_.drive_parts;
   for (std::size_t p = parts.parts.size(); p-- > 0;) {  // a drive without frames has no place to share
@@ -202,6 +207,10 @@ LoopCloser::Correction Builder::close_loops(int k, bool snap, std::vector<Link>*
 // True when the whole network should be solved again.
 bool Builder::register_frame(int k, bool near_gps) {
   const std::size_t step_first = network_.links().size();
+  if (stored(k)) {
+    place_stored(k);
+    return false;
+  }
   // Frames of an earlier map: their stored poses step to step are no odometry (they
   // already hold the registration the front end measures again), unless configured.
   const bool odometry = config_.odometry_constraints && (config_.odometry_between_prior_frames || !prior_at(k));
@@ -266,7 +275,7 @@ void Builder::select_map_frames() {
   result_.every_frame.reserve(static_cast<std::size_t>(network_.size()));
   for (int k = 0; k < network_.size(); ++k)
     result_.every_frame.push_back({network_.frame(k).drive, own_time_s_[static_cast<std::size_t>(k)], network_.pose(k),
-                                   role(k) == Role::kMapFrame});
+                                   role(k) == Role::kMapFrame, network_.frame(k).odometry});
   for (std::size_t s = 0; s < map_frames_.size(); ++s) {
     const auto k = static_cast<std::size_t>(map_frames_[s]);
     slot[k] = static_cast<int>(s);
@@ -284,10 +293,15 @@ void Builder::select_map_frames() {
     result_.revisit_keyframes.push_back(network_.take_frame(k));
     result_.revisit_keyframes.back().timestamp_s = own_time_s_[static_cast<std::size_t>(k)];
   }
+  std::vector<bool> linked(static_cast<std::size_t>(network_.size()), false);
   for (const auto& l : network_.links()) {
     const int a = slot[static_cast<std::size_t>(l.from)], b = slot[static_cast<std::size_t>(l.to)];
     if (a >= 0 && b >= 0) result_.edges.push_back({a, b, l.kind});
+    linked[static_cast<std::size_t>(l.from)] = linked[static_cast<std::size_t>(l.to)] = true;
   }
+  result_.network_links = network_.links();
+  for (int k = 0; k < network_.size(); ++k)
+    if (role(k) != Role::kMapFrame && linked[static_cast<std::size_t>(k)]) result_.network_visitors.push_back(static_cast<std::size_t>(k));
 }
 
 MappingResult Builder::run() {
@@ -317,7 +331,8 @@ MappingResult Builder::run() {
   t0 = Clock::now();
   solve(n, Solve::kRobust);
   for (int pass = 0; config_.dense.enabled && pass < config_.dense.passes; ++pass) {
-    loops_.dense_pass(map_frames_, &network_, [&](std::size_t done, std::size_t total) { report("dense overlap", done, total); });
+    loops_.dense_pass(map_frames_, &network_, [&](std::size_t done, std::size_t total) { report("dense overlap", done, total); },
+                      stored_end_);
     solve(n, Solve::kRobust);
   }
   time_stage("dense overlap", t0);

@@ -139,6 +139,7 @@ struct FinalFramePose {
   double timestamp_s = 0.0;
   Pose2 pose;
   bool map_frame = false;
+  Pose2 odometry;  ///< as the frame came in: its drive's odometry frame
 };
 
 struct MappingResult {
@@ -196,6 +197,12 @@ struct MappingResult {
   /// Lu-Milios rounds of the whole-network solves before the final one (the robust,
   /// dense-pass and calibration solves, and while closing loops).
   std::size_t working_rounds = 0;
+  /// The network the map stores for mapper --update: every link of the final solve (input
+  /// frame indices, the registration's own covariances), and the frames that hold links
+  /// but are no map frame (ascending input indices; MappingResult::every_frame has their
+  /// poses).
+  std::vector<Link> network_links;
+  std::vector<std::size_t> network_visitors;
 };
 
 MappingResult build_map(const std::vector<KeyFrame>& frames, const std::vector<GpsObservation>& gps,

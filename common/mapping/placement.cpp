@@ -182,6 +182,19 @@ void Builder::place_frame(int k, const std::vector<Link>& closures, bool near_gp
       if (l.to == k && l.kind == NetworkEdge::Kind::kLoop) me.closures.push_back(l);
 }
 
+void Builder::place_stored(int k) {
+  const FramePrior& p = priors_[static_cast<std::size_t>(stored_[static_cast<std::size_t>(k)])];
+  for (const Link& l : p.links) network_.add(l);
+  Place& me = places_[static_cast<std::size_t>(k)];
+  if (p.visitor) {
+    me.role = Role::kVisitor;
+    ++result_.revisits;
+  } else {
+    me.role = Role::kMapFrame, map_frames_.push_back(k);
+    grid_.add(k, network_.pose(k));
+  }
+}
+
 // The drive leaves the saturated map at ghost g: g rejoins the network by its closures
 // to the map so that the frames after it hang on the map.
 void Builder::promote(int g) {

@@ -61,7 +61,7 @@ optimization::OptimizationResult Builder::solve_local(int node_limit, int first_
   for (int k = first_free; k < node_limit; ++k)
     if (role(k) != Role::kGhost) use(k);
   for (const auto& p : priors_)
-    if (p.frame >= first_free && p.frame < node_limit) graph.add_prior(use(p.frame), p.pose, p.covariance);
+    if (p.anchor && p.frame >= first_free && p.frame < node_limit) graph.add_prior(use(p.frame), p.pose, p.covariance);
   for (const auto& l : network_.links()) {
     if (l.from >= node_limit || l.to >= node_limit || (l.from < first_free && l.to < first_free)) continue;
     const bool registration = l.kind != NetworkEdge::Kind::kOdometry;
@@ -121,7 +121,7 @@ optimization::OptimizationResult Builder::solve(int node_limit, Solve mode, int 
   optimization::PoseGraph graph;
   for (int k = 0; k < node_limit; ++k) graph.add_node(network_.pose(k));
   for (const auto& p : priors_)  // frames of an earlier map: they may move within their uncertainty
-    if (p.frame < node_limit) graph.add_prior(p.frame, p.pose, p.covariance);
+    if (p.anchor && p.frame < node_limit) graph.add_prior(p.frame, p.pose, p.covariance);
   for (const auto& l : network_.links()) {
     if (l.from >= node_limit || l.to >= node_limit) continue;
     // Registration can be wrong (a false minimum passes every local test); odometry

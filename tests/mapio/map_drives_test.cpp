@@ -163,6 +163,53 @@ TEST(MapDrives, KeptFixesRoundTripInAnOptionalSection) {
   EXPECT_THROW(io::encode_map(map), std::invalid_argument);
 }
 
+TEST(MapDrives, TheStoredNetworkRoundTripsInAnOptionalSection) {
+  Map map = three_drive_map();
+  map.visitors = {{1, 12.5, Pose2(1.0, -2.0, 0.5)}, {2, 30.25, Pose2(-3.0, 4.0, -3.0)}};
+  Eigen::Matrix3d c;
+  c << 1e-3, 2e-4, -3e-5, 2e-4, 2e-3, 4e-6, -3e-5, 4e-6, 9e-5;
+  const std::uint32_t last = static_cast<std::uint32_t>(map.frames.size()) + 1;  // the second visitor
+  map.links = {{0, 1, 0, Pose2(1.0, 0.1, 0.01), c}, {last, 2, 2, Pose2(-0.5, 0.25, -0.125), 3.0 * c}};
+  MapFix fix;
+  fix.frame = 3;
+  fix.timestamp_s = 1003.5;
+  map.fixes = {fix};
+  map.fix_nodes = {{last, Pose2(0.5, -0.25, 0.125)}};
+  const Bytes bytes = io::encode_map(map);
+  EXPECT_EQ(text(bytes, 12), "UMBRA-MAP 2\n") << "optional: no new version beyond the drives'";
+  EXPECT_EQ(layout(bytes).section("GRPH").length, 4u + 2u * 36u + 4u + 2u * 84u + 4u + 28u);
+  const Map back = io::decode_map(bytes, "graph.umap");
+  ASSERT_EQ(back.visitors.size(), 2u);
+  EXPECT_EQ(back.visitors[1].drive, 2u);
+  EXPECT_DOUBLE_EQ(back.visitors[1].timestamp_s, 30.25);
+  EXPECT_DOUBLE_EQ(back.visitors[1].pose.heading, -3.0);
+  ASSERT_EQ(back.links.size(), 2u);
+  EXPECT_EQ(back.links[1].from, last);
+  EXPECT_EQ(back.links[1].to, 2u);
+  EXPECT_EQ(back.links[1].kind, 2u);
+  EXPECT_DOUBLE_EQ(back.links[1].measurement.y, 0.25);
+  EXPECT_EQ(back.links[1].covariance, 3.0 * c) << "symmetric, f64";
+  ASSERT_EQ(back.fix_nodes.size(), 1u);
+  EXPECT_EQ(back.fix_nodes[0].node, last);
+  EXPECT_DOUBLE_EQ(back.fix_nodes[0].offset.y, -0.25);
+  Map plain = map;  // without the section the map reads as before
+  plain.visitors.clear();
+  plain.links.clear();
+  plain.fix_nodes.clear();
+  const Map plain_back = io::decode_map(io::encode_map(plain), "plain.umap");
+  EXPECT_TRUE(plain_back.links.empty() && plain_back.visitors.empty());
+  map.fix_nodes.clear();  // a kept fix without its node
+  EXPECT_THROW(io::encode_map(map), std::invalid_argument);
+  map.fix_nodes = {{last, Pose2()}};
+  map.links[1].from = last + 1;  // no such node
+  EXPECT_THROW(io::encode_map(map), std::invalid_argument);
+  map.links[1].from = 2;  // a node joined to itself
+  EXPECT_THROW(io::encode_map(map), std::invalid_argument);
+  map.links[1].from = 0;
+  map.links[1].kind = 4;  // no such kind
+  EXPECT_THROW(io::encode_map(map), std::invalid_argument);
+}
+
 TEST(MapDrives, UmbraMapInfoListsTheDrives) {
   const std::string dir = test_dir();
   io::write_map(dir + "three.umap", three_drive_map());

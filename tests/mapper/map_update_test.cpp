@@ -63,5 +63,58 @@ TEST(MapUpdate, TheOldDrivesPriorsAreWorthTheirAnchorsPerKeptWindow) {
   EXPECT_NEAR(prior_information(twenty, 0) / one_frame, 40.0, 0.4) << "never above the frames' own";
 }
 
+// A map that stored its network: its frames and visitors come back in each drive's time
+// order, every stored link attached to its later end with the new indices, no priors
+// while the kept fixes anchor the map, the first frame's own prior when none were kept.
+TEST(MapUpdate, AStoredNetworkComesBackAsLinksInTimeOrder) {
+  Map m = old_map(3);  // frames 0-2 drive 0 (t 0, 1, 2), 3-5 drive 1 (t 1000-1002)
+  m.visitors = {{1, 1000.5, Pose2(0.5, 10.0, 0.0)}, {0, 1.5, Pose2(1.5, 0.0, 0.0)}};  // nodes 6 and 7
+  const Eigen::Matrix3d c = Eigen::Vector3d(0.01, 0.02, 1e-4).asDiagonal();
+  m.links = {{0, 1, 0, Pose2(1.0, 0.0, 0.0), c},  {7, 2, 2, Pose2(0.5, 0.0, 0.0), c},
+             {1, 7, 1, Pose2(0.5, 0.0, 0.0), c},  {6, 3, 3, Pose2(-0.5, 0.0, 0.0), 2.0 * c},
+             {2, 4, 2, Pose2(0.0, 10.0, 0.0), c}};
+  // The fixes at t 0, 1, 30 (drive 0) on nodes 0, 7 (the visitor at t 1.5) and 2.
+  m.fix_nodes = {{0, Pose2()}, {7, Pose2(-0.5, 0.0, 0.0)}, {2, Pose2(28.0, 0.0, 0.0)}};
+  DriveSet set;
+  ASSERT_TRUE(add_old_map(&set, m, "old.map", UpdateConfig{}));
+  ASSERT_EQ(set.gps.size(), 3u);
+  EXPECT_LT(translation_distance(set.gps[1].odometry, Pose2(1.0, 0.0, 0.0)), 1e-12) << "the visitor's pose and offset";
+  EXPECT_LT(translation_distance(set.gps[2].odometry, Pose2(30.0, 0.0, 0.0)), 1e-12);
+  // Drive 0: frames 0, 1, visitor 7, frame 2; drive 1: frame 3, visitor 6, frames 4, 5.
+  ASSERT_EQ(set.frames.size(), 8u);
+  const std::vector<double> times = {0.0, 1.0, 1.5, 2.0, 1000.0, 1000.5, 1001.0, 1002.0};
+  for (std::size_t k = 0; k < 8; ++k) EXPECT_DOUBLE_EQ(set.frames[k].timestamp_s, times[k]) << k;
+  EXPECT_TRUE(set.frames[2].scan.empty());
+  EXPECT_EQ(set.frames[5].drive, 1);
+  ASSERT_EQ(set.priors.size(), 8u);
+  std::size_t links = 0;
+  for (std::size_t k = 0; k < 8; ++k) {
+    const auto& p = set.priors[k];
+    EXPECT_EQ(p.frame, static_cast<int>(k));
+    EXPECT_TRUE(p.stored);
+    EXPECT_FALSE(p.anchor) << "the kept fixes anchor the map";
+    EXPECT_EQ(p.visitor, k == 2 || k == 5) << k;
+    for (const auto& l : p.links) EXPECT_EQ(std::max(l.from, l.to), static_cast<int>(k)) << "at its later end";
+    links += p.links.size();
+  }
+  EXPECT_EQ(links, 5u);
+  ASSERT_EQ(set.priors[3].links.size(), 1u);  // stored 7 -> 2: visitor 7 is now 2, frame 2 is 3
+  EXPECT_EQ(set.priors[3].links[0].from, 2);
+  EXPECT_EQ(set.priors[3].links[0].to, 3);
+  EXPECT_EQ(set.priors[3].links[0].kind, mapping::NetworkEdge::Kind::kLoop);
+  ASSERT_EQ(set.priors[5].links.size(), 1u);  // 6 -> 3: visitor 6 is 5, frame 3 is 4
+  EXPECT_EQ(set.priors[5].links[0].from, 5);
+  EXPECT_EQ(set.priors[5].links[0].to, 4);
+  EXPECT_EQ(set.priors[5].links[0].kind, mapping::NetworkEdge::Kind::kDense);
+  EXPECT_LT((set.priors[5].links[0].covariance - 2.0 * c).norm(), 1e-15);
+  EXPECT_EQ(set.gps.size(), 3u);
+  EXPECT_EQ(set.frames_per_drive[0], 4u);
+  m.fixes.clear();
+  m.fix_nodes.clear();
+  DriveSet bare;
+  ASSERT_TRUE(add_old_map(&bare, m, "old.map", UpdateConfig{}));
+  for (std::size_t k = 0; k < 8; ++k) EXPECT_EQ(bare.priors[k].anchor, k == 0) << "no fixes: the first frame holds the map";
+}
+
 }  // namespace
 }  // namespace umbra::mapper

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Cholesky>
+
 #include "io/map_file.hpp"
 #include "io/pose_file.hpp"
 #include "mapper/block_drive_log.hpp"
@@ -201,6 +203,32 @@ TEST_F(MultiDrive, UpdateAddsADriveToAnExistingMap) {
   EXPECT_TRUE(updated_from);
   const std::vector<int> column = drive_column(p("new.csv"));
   EXPECT_EQ(std::count(column.begin(), column.end(), 1), static_cast<long>(updated.frames.size() - old.frames.size()));
+}
+
+// A map written for updates stores its network (visitor nodes and links, GRPH): the
+// update solves the old drive's links with the new drive's as one run over both logs does,
+// so its frames lie within their own 3 sigma of that run's.
+TEST_F(MultiDrive, AnUpdateFromTheStoredNetworkMatchesMappingBothLogsTogether) {
+  ASSERT_EQ(run("mapper", mapper("--log " + p("a.log") + " --log " + p("b.log") + " --out " + p("jab.map"))).code, 0);
+  ASSERT_EQ(run("mapper", mapper("--log " + p("a.log") + " --keep-fixes --out " + p("sa.map"))).code, 0);
+  const Map old = io::read_map(p("sa.map"));
+  EXPECT_GT(old.links.size(), old.frames.size()) << "the network: at least one link per frame";
+  const Exit e = run("mapper", mapper("--update " + p("sa.map") + " --log " + p("b.log") + " --out " + p("sab.map")));
+  ASSERT_EQ(e.code, 0) << e.err;
+  EXPECT_NE(e.err.find("held by the " + std::to_string(old.links.size()) + " links it stored"), std::string::npos) << e.err;
+  const Map joint = io::read_map(p("jab.map")), updated = io::read_map(p("sab.map"));
+  EXPECT_GT(updated.links.size(), old.links.size()) << "stored again, with the new drive's";
+  std::size_t matched = 0, inside = 0;
+  for (const MapFrame& u : updated.frames)
+    for (const MapFrame& j : joint.frames) {
+      if (u.drive != j.drive || std::abs(u.timestamp_s - j.timestamp_s) > 1e-6) continue;
+      const Eigen::Vector2d d(u.pose.x - j.pose.x, u.pose.y - j.pose.y);
+      const Eigen::Matrix2d c = u.covariance.topLeftCorner<2, 2>();
+      ++matched;
+      inside += d.dot(c.ldlt().solve(d)) <= 9.0;
+    }
+  EXPECT_GE(matched, old.frames.size());
+  EXPECT_GE(static_cast<double>(inside), 0.95 * static_cast<double>(matched)) << inside << " of " << matched;
 }
 
 TEST_F(MultiDrive, TrajectoryModeTakesOneLog) {

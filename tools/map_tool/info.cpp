@@ -60,6 +60,9 @@ void print_provenance(std::ostream& out, const io::MapInfo& info) {
 /// "drives         1 (one drive)" or a line per drive: index, frames, label.
 void print_drives(std::ostream& out, const io::MapInfo& info) {
   if (!info.fixes.empty()) out << "gps fixes      " << info.fixes.size() << " kept (an --update anchors the frames by them)\n";
+  if (!info.links.empty())
+    out << "network        " << info.links.size() << " links, " << info.visitors.size()
+        << " visitor nodes (an --update solves them again with the new drive)\n";
   if (info.drive_labels.empty()) {
     out << "drives         1\n";
     return;
@@ -200,6 +203,8 @@ std::string json(const std::string& path, const io::MapInfo& info, const MapSumm
   j.field("frame_count", info.frame_count);
   j.field("point_count", info.point_count);
   j.field("kept_fixes", static_cast<std::uint64_t>(info.fixes.size()));
+  j.field("network_links", static_cast<std::uint64_t>(info.links.size()));
+  j.field("network_visitors", static_cast<std::uint64_t>(info.visitors.size()));
   j.begin_array("drives");  // one object per drive; a map of one drive: one, unlabelled
   for (std::size_t d = 0; d < std::max<std::size_t>(1, info.drive_labels.size()); ++d) {
     j.begin_object();
