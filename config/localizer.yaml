@@ -130,7 +130,7 @@ matching:
   # map frames tried per scan at most, nearest scan centre first [frames] ([1.0, 50.0])
   candidate_frames: 5
   # verified matches (against different frames) combined per scan at most [frames] ([1.0, 50.0])
-  fuse_frames: 3
+  fuse_frames: 2
   # verified matches of one scan agree when their positions differ by less than this ... [m] ([0.0, 100.0])
   consistency_translation_m: 0.2
   # ... and their headings by less than this; a match the others contradict is dropped [rad] ([0.0, 3.2])
@@ -149,6 +149,12 @@ matching:
   max_prior_sigma_translation_m: 1.0
   # cap of the ICP prior's rotation sigma [rad] ([0.0, 3.2])
   max_prior_sigma_rotation_rad: 0.2
+  # each map frame is matched together with this many neighbours on each side along its drive (0: alone) [frames] ([0.0, 50.0])
+  submap_neighbours: 2
+  # ... those within this distance of the frame [m] ([0.0, 1000.0])
+  submap_max_distance_m: 8.0
+  # ... their points only where no nearer frame has one in a cell of this size [m] ([0.001, 10.0])
+  submap_cell_m: 0.1
 
 ukf:
   # sigma point spread of the scaled unscented transform ([1e-04, 1.0])
@@ -264,6 +270,37 @@ recovery:
   max_sigma_translation_m: 0.25
   # ... and in heading [rad] ([1e-04, 3.2])
   max_sigma_rotation_rad: 0.02
+
+tracking_search:
+  # where tracking ICP does not verify, search the prediction's uncertainty and refine by ICP (true | false)
+  enabled: true
+  correlative:
+    # correlative search: finest translation step and grid cell [m] ([0.005, 10.0])
+    resolution_m: 0.1
+    # likelihood field blur [m] ([0.001, 10.0])
+    sigma_m: 0.15
+    # branch-and-bound pyramid levels [count] ([1.0, 12.0])
+    levels: 4
+    # source points farther than this are left out [m] ([0.1, 1000.0])
+    max_source_range_m: 15.0
+    # the source is thinned to at most this many [points] ([1.0, 1e+05])
+    max_source_points: 150
+    # mean likelihood below this: no match ([0.0, 1.0])
+    min_score: 0.45
+  # search window: this many of the prediction's 1-sigmas, +- [sigma] ([0.0, 100.0])
+  window_sigmas: 3.0
+  # ... at least this, +- [m] ([0.0, 100.0])
+  min_translation_m: 0.5
+  # ... at most this, +- [m] ([0.0, 100.0])
+  max_translation_m: 2.0
+  # rotation window at least this, +- [rad] ([0.0, 3.2])
+  min_rotation_rad: 0.05
+  # ... at most this, +- [rad] ([0.0, 3.2])
+  max_rotation_rad: 0.2
+  # ICP prior sigma about the search's hit [m] ([0.001, 100.0])
+  refine_sigma_translation_m: 0.2
+  # ... and its rotation [rad] ([1e-04, 3.2])
+  refine_sigma_rotation_rad: 0.03
 
 heading_search:
   # start without heading: the heading circle is searched in parts of at most this half-width, one per scan [rad] ([0.01, 3.2])

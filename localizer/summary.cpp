@@ -42,9 +42,10 @@ std::string format_summary(const RunReport& r) {
              share(s.initializing, s.scans));
   out += format("  details    %llu not matchable (invalid ranges / too few points), %llu outside the map, %llu gated, "
              "%llu dropped (time did not advance), %llu recovery searches, %llu re-acquisitions, %llu heading-search "
-             "hits (%llu not confirmed), %llu numerical failures\n",
+             "hits (%llu not confirmed), %llu numerical failures, %llu tracking searches (%llu verified)\n",
              ull(s.skipped), ull(s.outside_map), ull(s.gated), ull(s.dropped), ull(s.searches), ull(s.recoveries),
-             ull(s.heading_hits), ull(s.heading_rejected), ull(s.numerical_failures));
+             ull(s.heading_hits), ull(s.heading_rejected), ull(s.numerical_failures), ull(s.tracking_searches),
+             ull(s.tracking_hits));
   if (r.calibration_states != "none") {
     const auto& c = r.calibration;
     out += format("  odometry   estimated scale %+.3f %% +- %.3f %% (true distance = odometry distance x (1 + s))",

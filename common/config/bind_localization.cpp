@@ -66,6 +66,12 @@ void bind(ParamSet& p, const std::string& prefix, localization::MapMatcherConfig
         "cap of the ICP prior's translation sigma (wider: the recovery search's job)");
   p.add(k + "max_prior_sigma_rotation_rad", &c.max_prior_sigma_rotation_rad, {0.0, 3.2}, "rad",
         "cap of the ICP prior's rotation sigma");
+  p.add(k + "submap_neighbours", &c.submap.neighbours, {0, 50}, "frames",
+        "each map frame is matched together with this many neighbours on each side along its drive (0: alone)");
+  p.add(k + "submap_max_distance_m", &c.submap.max_distance_m, {0.0, 1000.0}, "m",
+        "... those within this distance of the frame");
+  p.add(k + "submap_cell_m", &c.submap.cell_m, {0.001, 10.0}, "m",
+        "... their points only where no nearer frame has one in a cell of this size");
 }
 
 void bind(ParamSet& p, const std::string& prefix, localization::RecoveryConfig& c) {
@@ -107,6 +113,21 @@ void bind(ParamSet& p, const std::string& prefix, localization::RecoveryConfig& 
   p.add(k + "max_sigma_translation_m", &c.max_sigma_translation_m, {0.001, 100.0}, "m",
         "a re-acquired pose must be this well constrained (ICP 1-sigma) in every direction ...");
   p.add(k + "max_sigma_rotation_rad", &c.max_sigma_rotation_rad, {0.0001, 3.2}, "rad", "... and in heading");
+}
+
+void bind(ParamSet& p, const std::string& prefix, localization::TrackingSearchConfig& c) {
+  const std::string k = prefix + ".";
+  p.add(k + "enabled", &c.enabled, "where tracking ICP does not verify, search the prediction's uncertainty and refine by ICP");
+  config::bind(p, k + "correlative", c.correlative);
+  p.add(k + "window_sigmas", &c.window_sigmas, {0.0, 100.0}, "sigma",
+        "search window: this many of the prediction's 1-sigmas, +-");
+  p.add(k + "min_translation_m", &c.min_translation_m, {0.0, 100.0}, "m", "... at least this, +-");
+  p.add(k + "max_translation_m", &c.max_translation_m, {0.0, 100.0}, "m", "... at most this, +-");
+  p.add(k + "min_rotation_rad", &c.min_rotation_rad, {0.0, 3.2}, "rad", "rotation window at least this, +-");
+  p.add(k + "max_rotation_rad", &c.max_rotation_rad, {0.0, 3.2}, "rad", "... at most this, +-");
+  p.add(k + "refine_sigma_translation_m", &c.refine_sigma_translation_m, {0.001, 100.0}, "m",
+        "ICP prior sigma about the search's hit");
+  p.add(k + "refine_sigma_rotation_rad", &c.refine_sigma_rotation_rad, {0.0001, 3.2}, "rad", "... and its rotation");
 }
 
 void bind(ParamSet& p, const std::string& prefix, localization::HeadingSearchConfig& c) {

@@ -23,6 +23,8 @@ void bind(ParamSet& p, const std::string& prefix, filter::OdometryCalibrationCon
 void bind(ParamSet& p, const std::string& prefix, localization::MapMatcherConfig& c);
 /// The widening search, including its correlative matcher under PREFIX.correlative.
 void bind(ParamSet& p, const std::string& prefix, localization::RecoveryConfig& c);
+/// The search where tracking ICP fails (localization/tracking_search.hpp).
+void bind(ParamSet& p, const std::string& prefix, localization::TrackingSearchConfig& c);
 /// The heading search of a start without heading (localization/heading_search.hpp).
 void bind(ParamSet& p, const std::string& prefix, localization::HeadingSearchConfig& c);
 void bind(ParamSet& p, const std::string& prefix, localization::GpsInitConfig& c);

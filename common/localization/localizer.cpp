@@ -161,6 +161,15 @@ void Localizer::track(double max_sigma_m, ScanResult* r) {
     return;
   }
   fuse(matcher_->match(points_, candidates, matcher_->prior(r->predicted, ukf_.pose_covariance())), max_sigma_m, r);
+  if (!r->matched && config_.tracking_search.enabled) {
+    const TrackingSearchResult t =
+        tracking_search(*matcher_, points_, candidates, r->predicted, ukf_.pose_covariance(), config_.tracking_search);
+    r->tracking_searched = t.searched;
+    r->tracking_found = t.accepted;
+    stats_.tracking_searches += t.searched;
+    stats_.tracking_hits += r->tracking_found;
+    if (r->tracking_found) fuse(t.match, max_sigma_m, r);
+  }
   if (probation_left_ == 0) return;
   if (r->fused && r->inlier_ratio >= config_.recovery.min_inlier_ratio) {
     if (--probation_left_ == 0) ++stats_.jumps_confirmed, recovery_.reset(), initial_probation_ = false;

@@ -11,6 +11,9 @@
 // the prediction right, and their uncertainty keeps the reported sigma honest, where
 // the map constrains a direction no more (a tunnel's axis). Each match enters the
 // update only in the directions its covariance constrains (filter/pose_measurement.hpp).
+// Where tracking ICP does not verify (the prediction a few degrees or a metre off after
+// some coasting), a correlative search over the prediction's uncertainty, refined by ICP,
+// gives the scan's match instead (tracking_search.hpp); it is fused as any match.
 // Status per scan: `matched` (a verified match was fused), `odometry` (coasting, the
 // covariance growing), `lost` (no accepted match for lost_after_scans scans, the
 // position uncertainty above lost_sigma_m, or no map frame within reach). The position
@@ -66,6 +69,7 @@
 #include "localization/map_matcher.hpp"
 #include "localization/process_model.hpp"
 #include "localization/recovery.hpp"
+#include "localization/tracking_search.hpp"
 #include "scan/preprocess.hpp"
 
 namespace umbra::localization {
@@ -113,6 +117,9 @@ struct LocalizerConfig {
   int min_scan_points = 20;        ///< preprocessed points needed to match
   int confirm_scans = 3;           ///< matchable scans that must confirm a re-acquisition jump
   int probation_max_misses = 1;    ///< scans that fail to confirm it, at most
+  /// Where tracking ICP does not verify: a correlative search over the prediction's
+  /// uncertainty, refined by ICP (tracking_search.hpp).
+  TrackingSearchConfig tracking_search;
 };
 
 struct ScanResult {
@@ -157,6 +164,8 @@ struct ScanResult {
   /// "without UKF" measurement); otherwise the prediction.
   Pose2 map_match_pose;
   bool map_match_valid = false;
+  bool tracking_searched = false;  ///< tracking ICP did not verify: the tracking search ran
+  bool tracking_found = false;     ///< ... and its refined hit verified
 };
 
 struct LocalizerStats {
@@ -169,6 +178,7 @@ struct LocalizerStats {
   std::uint64_t searches = 0, recoveries = 0, jumps_confirmed = 0, jumps_rejected = 0;
   std::uint64_t heading_hits = 0, heading_rejected = 0;  ///< heading-search hits, and those not confirmed
   std::uint64_t numerical_failures = 0;
+  std::uint64_t tracking_searches = 0, tracking_hits = 0;  ///< tracking searches, and those whose hit verified
 };
 
 class Localizer {

@@ -28,12 +28,13 @@ MapMatcher::MapMatcher(const Map& map, const MapMatcherConfig& config) : config_
   poses_.reserve(map.frames.size());
   ids_.reserve(map.frames.size());
   covariances_.reserve(map.frames.size());
-  for (const MapFrame& f : map.frames) {
-    references_.emplace_back(f.scan);
+  for (std::size_t i = 0; i < map.frames.size(); ++i) {
+    const MapFrame& f = map.frames[i];
+    references_.emplace_back(submap_scan(map, i, config.submap));
     poses_.push_back(f.pose);
     covariances_.push_back(f.covariance);
     ids_.push_back(f.id);
-    points_ += f.scan.size();
+    points_ += references_.back().scan().size();
   }
 }
 

@@ -7,7 +7,8 @@
 // The projection is done through ICP's initial guess: registering S_cur against S_ref
 // from the guess X_ref^-1 X_pred is the same problem as registering it against S*_ref
 // from the identity, and lets every map frame keep one search tree built at load time.
-// The reference is the frame whose scan centre is nearest (frame_index.hpp); when the
+// The reference is the frame whose scan centre is nearest (frame_index.hpp), with its
+// neighbours along the drive (submap.hpp: built at load time, one search tree each); when the
 // match does not verify (ICP untrusted, or too little of the scan explained), the next
 // nearest frames are tried. Up to fuse_frames verified matches of the same scan (against
 // different frames) are combined: the ones that agree with each other are averaged,
@@ -24,6 +25,7 @@
 
 #include "core/map.hpp"
 #include "localization/frame_index.hpp"
+#include "localization/submap.hpp"
 #include "registration/icp.hpp"
 
 namespace umbra::localization {
@@ -36,7 +38,10 @@ registration::IcpConfig per_scan_icp_config();
 struct MapMatcherConfig {
   registration::IcpConfig icp = per_scan_icp_config();
   int candidate_frames = 5;        ///< frames tried at most per scan, nearest first
-  int fuse_frames = 3;             ///< verified matches combined per scan at most
+  /// Verified matches combined per scan at most. 2: with submaps (below) neighbouring
+  /// candidates' references share most of their points, and a third match cost belgioioso
+  /// 0.65 -> 0.95 ms of CPU per scan (median) for 0.000-0.004 m on the real drives.
+  int fuse_frames = 2;
   /// Verified matches of one scan agree when their poses differ by less than this.
   double consistency_translation_m = 0.2;
   double consistency_rotation_rad = 0.035;
@@ -53,6 +58,8 @@ struct MapMatcherConfig {
   double min_prior_sigma_rotation_rad = 0.02;
   double max_prior_sigma_translation_m = 1.0;
   double max_prior_sigma_rotation_rad = 0.2;
+  /// Each frame's reference holds its neighbours along the drive too (submap.hpp).
+  SubmapConfig submap;
 };
 
 struct MapMatch {

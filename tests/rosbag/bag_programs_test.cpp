@@ -23,6 +23,7 @@ constexpr double kSameLocalization_m = 0.01;
 struct Drives {
   std::string map_log, loc_log;
   std::vector<std::string> config;  // extra mapper / localizer options
+  std::vector<std::string> localizer_config = {};  // extra localizer options
 };
 
 void report(const std::string& what, const PoseDiff& d) {
@@ -48,6 +49,7 @@ void expect_same_results(const std::string& name, const Drives& d) {
     std::vector<std::string> l = {bin("localizer"), "--map", prefix + ".map", "--log", is_bag ? loc_bag : d.loc_log,
                                   "--poses", prefix + "-poses.csv", "--quiet"};
     l.insert(l.end(), d.config.begin(), d.config.end());
+    l.insert(l.end(), d.localizer_config.begin(), d.localizer_config.end());
     faults::expect_success(run(l));
   }
   const PoseDiff frames = compare_poses(dir + "carmen-frames.csv", dir + "bag-frames.csv");
@@ -84,11 +86,20 @@ std::vector<std::string> street_config() {
           "icp.point_bearing_noise_deg=0"};
 }
 
+// The localizer matches each map frame with its neighbours along the drive (its submap).
+// On the street the neighbours' frames disagree along the street's weak axis by a few
+// centimetres, so which frame is nearest decides the match there by as much: at one scan
+// (t 392.0 s) the two frames' scan centres tie to within the bag's float32 angles, and
+// the CARMEN run picks frame 788 where the bag's picks 787, 4.3 cm apart along the axis
+// for two scans. That is the localizer's choice at a tie, not the reader: here each frame
+// is matched alone (the frames' own poses agree to 0.1 mm either way).
+std::vector<std::string> street_localizer_config() { return {"--set", "matching.submap_neighbours=0"}; }
+
 TEST(BagPrograms, SimulatedStreetGivesTheSameMapAndLocalization) {
   UMBRA_REQUIRE_BAG_WRITER();
   ASSERT_FALSE(street_dir().empty()) << "simulate failed";
   expect_same_results("street", {street_dir() + "street-map.log.gz", street_dir() + "street-loc.log.gz",
-                                 street_config()});
+                                 street_config(), street_localizer_config()});
 }
 
 TEST(BagPrograms, IntelDriveGivesTheSameMapAndLocalization) {
