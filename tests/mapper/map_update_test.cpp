@@ -73,13 +73,14 @@ TEST(MapUpdate, AStoredNetworkComesBackAsLinksInTimeOrder) {
   m.links = {{0, 1, 0, Pose2(1.0, 0.0, 0.0), c},  {7, 2, 2, Pose2(0.5, 0.0, 0.0), c},
              {1, 7, 1, Pose2(0.5, 0.0, 0.0), c},  {6, 3, 3, Pose2(-0.5, 0.0, 0.0), 2.0 * c},
              {2, 4, 2, Pose2(0.0, 10.0, 0.0), c}};
-  // The fixes at t 0, 1, 30 (drive 0) on nodes 0, 7 (the visitor at t 1.5) and 2.
-  m.fix_nodes = {{0, Pose2()}, {7, Pose2(-0.5, 0.0, 0.0)}, {2, Pose2(28.0, 0.0, 0.0)}};
+  m.fixes.pop_back();  // the one on frame 30: this map has 6
+  // The fixes at t 0 and 1 (drive 0) on nodes 0 and 7 (the visitor at t 1.5).
+  m.fix_nodes = {{0, Pose2()}, {7, Pose2(-0.5, 0.0, 0.0)}};
   DriveSet set;
   ASSERT_TRUE(add_old_map(&set, m, "old.map", UpdateConfig{}));
-  ASSERT_EQ(set.gps.size(), 3u);
+  ASSERT_EQ(set.gps.size(), 2u);
+  EXPECT_LT(translation_distance(set.gps[0].odometry, Pose2(0.0, 0.0, 0.0)), 1e-12);
   EXPECT_LT(translation_distance(set.gps[1].odometry, Pose2(1.0, 0.0, 0.0)), 1e-12) << "the visitor's pose and offset";
-  EXPECT_LT(translation_distance(set.gps[2].odometry, Pose2(30.0, 0.0, 0.0)), 1e-12);
   // Drive 0: frames 0, 1, visitor 7, frame 2; drive 1: frame 3, visitor 6, frames 4, 5.
   ASSERT_EQ(set.frames.size(), 8u);
   const std::vector<double> times = {0.0, 1.0, 1.5, 2.0, 1000.0, 1000.5, 1001.0, 1002.0};
@@ -107,7 +108,6 @@ TEST(MapUpdate, AStoredNetworkComesBackAsLinksInTimeOrder) {
   EXPECT_EQ(set.priors[5].links[0].to, 4);
   EXPECT_EQ(set.priors[5].links[0].kind, mapping::NetworkEdge::Kind::kDense);
   EXPECT_LT((set.priors[5].links[0].covariance - 2.0 * c).norm(), 1e-15);
-  EXPECT_EQ(set.gps.size(), 3u);
   EXPECT_EQ(set.frames_per_drive[0], 4u);
   m.fixes.clear();
   m.fix_nodes.clear();
