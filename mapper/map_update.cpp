@@ -100,11 +100,11 @@ bool add_old_map(DriveSet* set, const Map& old, const std::string& path, const U
     fixes[f.drive].push_back(g);
     ++set->fixes_per_drive[f.drive];
   }
+  set->loaded_drives = drives;
+  if (!old.links.empty()) return add_stored_network(set, old, config), true;
   // Per drive, the sum of the frames' position information (the share's denominator)
   // and the anchors its priors are worth: prior_anchors per GPS window it kept, at least
   // prior_anchors.
-  set->loaded_drives = drives;
-  if (!old.links.empty()) return add_stored_network(set, old, config), true;
   std::vector<double> information(drives, 0.0), anchors(drives, config.prior_anchors);
   for (const MapFrame& f : old.frames) {
     ++set->frames_per_drive[f.drive];
@@ -122,9 +122,7 @@ bool add_old_map(DriveSet* set, const Map& old, const std::string& path, const U
     if (config.prior_anchors > 0.0)
       scale = information[f.drive] / (anchors[f.drive] * position_information(f.covariance, config));
     set->frames.push_back({f.timestamp_s, f.pose, f.scan, static_cast<int>(f.drive)});
-    set->priors.push_back({frame, f.pose,
-                           mapping::prior_covariance(std::max(scale, 1.0) * f.covariance, config.min_prior_sigma_m,
-                                                     deg_to_rad(config.min_prior_sigma_deg))});
+    set->priors.push_back({frame, f.pose, floored(std::max(scale, 1.0) * f.covariance, config)});
   }
   return false;
 }

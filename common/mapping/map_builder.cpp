@@ -206,11 +206,11 @@ LoopCloser::Correction Builder::close_loops(int k, bool snap, std::vector<Link>*
 // The full step: the front end, loop closing, and the frame's place in the budget.
 // True when the whole network should be solved again.
 bool Builder::register_frame(int k, bool near_gps) {
-  const std::size_t step_first = network_.links().size();
   if (stored(k)) {
     place_stored(k);
     return false;
   }
+  const std::size_t step_first = network_.links().size();
   // Frames of an earlier map: their stored poses step to step are no odometry (they
   // already hold the registration the front end measures again), unless configured.
   const bool odometry = config_.odometry_constraints && (config_.odometry_between_prior_frames || !prior_at(k));
