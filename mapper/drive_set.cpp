@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/time_index.hpp"
 #include "geo/local_frame.hpp"
 
 namespace umbra::mapper {
@@ -69,21 +70,17 @@ CollectedDrive totals(const DriveSet& set) {
 
 std::vector<MapFix> map_fixes(const DriveSet& set) {
   std::vector<MapFix> out;
+  TimeIndex frames;
+  for (std::size_t k = 0; k < set.frames.size(); ++k) frames.add(set.frames[k].drive, set.frames[k].timestamp_s, k);
   for (const mapping::GpsObservation& g : set.gps) {
-    int best = -1;
-    double best_dt = 0.0;
-    for (std::size_t k = 0; k < set.frames.size(); ++k) {
-      const mapping::KeyFrame& f = set.frames[k];
-      const double dt = std::abs(f.timestamp_s - g.timestamp_s);
-      if (f.drive == g.drive && (best < 0 || dt < best_dt)) best = static_cast<int>(k), best_dt = dt;
-    }
-    if (best < 0) continue;
+    const std::optional<std::size_t> best = frames.nearest(g.drive, g.timestamp_s);
+    if (!best) continue;
     MapFix m;
-    m.frame = static_cast<std::uint32_t>(best);
+    m.frame = static_cast<std::uint32_t>(*best);
     m.timestamp_s = g.timestamp_s;
     m.position_m = g.position_m;
     m.covariance = 0.5 * (g.covariance + g.covariance.transpose());
-    m.offset = set.frames[static_cast<std::size_t>(best)].odometry.between(g.odometry);
+    m.offset = set.frames[*best].odometry.between(g.odometry);
     out.push_back(m);
   }
   return out;

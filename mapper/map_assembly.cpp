@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/time_index.hpp"
 #include "geo/local_frame.hpp"
 
 namespace umbra::mapper {
@@ -125,17 +126,14 @@ void store_network(const mapping::MappingResult& result, Map* map) {
                           static_cast<std::uint32_t>(l.kind), l.measurement, l.covariance});
   }
   // Each kept fix on the node nearest in time of its drive, by the odometry between.
+  TimeIndex nodes;
+  for (std::size_t k = 0; k < result.every_frame.size(); ++k)
+    if (node[k] >= 0) nodes.add(result.every_frame[k].drive, result.every_frame[k].timestamp_s, k);
   map->fix_nodes.clear();
   for (const MapFix& m : map->fixes) {
     const mapping::FinalFramePose& at = result.every_frame[result.map_frames[m.frame]];
     const Pose2 fix_odometry = at.odometry * m.offset;
-    std::size_t best = result.map_frames[m.frame];
-    for (std::size_t k = 0; k < result.every_frame.size(); ++k) {
-      const mapping::FinalFramePose& f = result.every_frame[k];
-      if (node[k] >= 0 && f.drive == at.drive &&
-          std::abs(f.timestamp_s - m.timestamp_s) < std::abs(result.every_frame[best].timestamp_s - m.timestamp_s))
-        best = k;
-    }
+    const std::size_t best = nodes.nearest(at.drive, m.timestamp_s).value_or(result.map_frames[m.frame]);
     map->fix_nodes.push_back({static_cast<std::uint32_t>(node[best]), result.every_frame[best].odometry.between(fix_odometry)});
   }
 }
