@@ -100,7 +100,8 @@ void bind(ParamSet& p, const std::string& prefix, mapping::GpsAnchorConfig& c) {
   p.add(k + "outlier_sigmas", &c.outlier_sigmas, {1.0, 1000.0}, "sigma",
         "fixes farther than this from their window's rigid fit to the odometry track are multipath");
   p.add(k + "min_outlier_m", &c.min_outlier_m, {0.0, 1000.0}, "m", "... and farther than this");
-  p.add(k + "robust_scale", &c.robust_scale, {0.01, 1000.0}, "sigma", "Cauchy kernel on the GPS constraints");
+  p.add(k + "robust_scale", &c.robust_scale, {0.0, 1000.0}, "sigma",
+        "Cauchy kernel on the GPS constraints (0: none, the fixes kept by the window test count in full)");
 }
 
 void bind(ParamSet& p, const std::string& prefix, mapping::FrameSelectionConfig& c) {

@@ -186,7 +186,8 @@ GpsConstraintStats add_gps_constraints(const std::vector<KeyFrame>& frames, cons
       }
       const Pose2 rel = usable[static_cast<std::size_t>(node)].odometry.between(g.odometry);
       graph->add_position(node, rel.transform(config.antenna_in_robot_m), g.position_m, g.covariance,
-                          optimization::RobustKernel::cauchy(config.robust_scale));
+                          config.robust_scale > 0.0 ? optimization::RobustKernel::cauchy(config.robust_scale)
+                                                    : optimization::RobustKernel::none());
       ++stats.fixes_used;
     }
     stats.windows = split_windows(gps, config.window_gap_s).size();
