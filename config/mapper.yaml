@@ -291,6 +291,10 @@ network:
     follow_sigma_rotation_deg: 1.5
     # no ghosts where the chain of consecutive registrations into the next GPS window places a frame within this sigma [m] ([0.0, 1000.0])
     gps_lead_sigma_m: 0.2
+    # a place whose map frame's position sigma (last whole solve, each visitor pass since independent) is above this ... [m] ([0.0, 1000.0])
+    thin_sigma_m: 0.3
+    # ... takes visitor passes beyond visits_per_frame, up to this many (<= visits_per_frame: off) [passes] ([0.0, 1e+06])
+    thin_max_passes: 3
   dense:
     # register every remaining overlapping pair before the final solve (true | false)
     enabled: true

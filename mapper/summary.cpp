@@ -77,10 +77,11 @@ std::string format_summary(const CollectedDrive& d, const mapping::MappingResult
   s += format("  costs      registration CPU: front end %.2fs and loop closing %.2fs (%zu frames), following on the map "
               "%.2fs (%zu of %zu frames), solves %.2fs whole (%zu: %zu new places, %zu large corrections, %zu GPS) "
               "+ %.2fs local (%zu large corrections of the drive's own drift among them); no ghosts within %.0f m "
-              "before a GPS window (the chain's uncertainty)\n",
+              "before a GPS window (the chain's uncertainty); %zu visitors where the map is thin (marginals of %zu solves %.2fs)\n",
               c.front_end_s, c.loop_closing_s, c.full_steps, c.following_s, r->followed, c.follow_attempts,
               c.global_solves_s, c.whole_for_news + c.whole_for_large + c.whole_for_gps, c.whole_for_news,
-              c.whole_for_large, c.whole_for_gps, c.local_solves_s, c.large_made_local, c.gps_lead_m);
+              c.whole_for_large, c.whole_for_gps, c.local_solves_s, c.large_made_local, c.gps_lead_m, c.thin_visitors,
+              c.marginal_solves, c.marginals_s);
   s += format("  memory     %zu frames that are no map frame freed their scans once registered (%.1f MB), %zu kept "
               "theirs for the self-check\n",
               r->scans_released, static_cast<double>(r->scan_bytes_released) / (1024.0 * 1024.0),

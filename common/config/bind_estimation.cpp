@@ -280,6 +280,10 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
         "... and this one in heading");
   p.add(k + "budget.gps_lead_sigma_m", &b.gps_lead_sigma_m, {0.0, 1000.0}, "m",
         "no ghosts where the chain of consecutive registrations into the next GPS window places a frame within this sigma");
+  p.add(k + "budget.thin_sigma_m", &b.thin_sigma_m, {0.0, 1000.0}, "m",
+        "a place whose map frame's position sigma (last whole solve, each visitor pass since independent) is above this ...");
+  p.add(k + "budget.thin_max_passes", &b.thin_max_passes, {0, 1000000}, "passes",
+        "... takes visitor passes beyond visits_per_frame, up to this many (<= visits_per_frame: off)");
   auto& d = c.dense;
   p.add(k + "dense.enabled", &d.enabled, "register every remaining overlapping pair before the final solve");
   p.add(k + "dense.passes", &d.passes, {0, 20}, "count", "register, solve and repeat from the better poses");

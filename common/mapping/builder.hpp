@@ -69,7 +69,8 @@ class Builder {
   void place_frame(int k, const std::vector<Link>& closures, bool near_gps, std::size_t step_first);
   void promote(int g);
   bool follow_on_map(int k, bool near_gps, bool* resolve);
-  bool saturated(int place, bool near_gps, int k) const;
+  /// With fixed_share: by visits_per_frame alone, as if the map's uncertainty did not count.
+  bool saturated(int place, bool near_gps, int k, bool fixed_share = false) const;
   void count_visit(int k, int place, const std::vector<Link>& closures);
   /// After the final solve: every ghost placed again by its closures on its map frames' final poses.
   void place_ghosts_on_map();
@@ -89,6 +90,10 @@ class Builder {
   int first_free(int k, const std::vector<Link>& closures);
   int drift_span(int k, std::size_t first_link, int anchor) const;
   std::size_t drop_outliers(const std::vector<double>& mahalanobis);
+  /// The budget's share follows the map's uncertainty (FrameBudgetConfig::thin_sigma_m).
+  bool thin_rule() const;
+  /// After a whole-network solve while registering: each map frame's marginal position sigma.
+  void note_marginals(const std::vector<Eigen::Matrix3d>& covariances);
 
   // --- state
   MappingResult result_;  // before gps_, whose initialiser fills its outlier count

@@ -1,5 +1,6 @@
 #include "mapping/frame_budget.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/angles.hpp"
@@ -36,6 +37,16 @@ int revisited_place(const Network& network, const PlaceGrid& grid, int k, const 
     if (near >= 0) return near;
   }
   return revisiting_closure(closures, config);
+}
+
+int pass_share(double sigma_m, int sigma_passes, const FrameBudgetConfig& config) {
+  int share = std::max(0, config.visits_per_frame);
+  if (!(sigma_m > 0.0) || config.thin_max_passes <= share) return share;
+  // n passes of equal information: sigma_n^2 = sigma_m^2 (1 + sigma_passes) / (1 + n).
+  const double variance_pass_m2 = sigma_m * sigma_m * (1.0 + std::max(0, sigma_passes));  // one pass alone
+  const double level_m2 = config.thin_sigma_m * config.thin_sigma_m;
+  while (share < config.thin_max_passes && variance_pass_m2 > level_m2 * (1.0 + share)) ++share;
+  return share;
 }
 
 bool pose_from_closures(const Network& network, const std::vector<Link>& closures, Pose2* pose) {

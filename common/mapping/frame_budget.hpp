@@ -49,7 +49,24 @@ struct FrameBudgetConfig {
   /// the drive's own consecutive links so far: sigma^2(s) = q_xy s + q_heading s^3 / 3
   /// (a random walk in position and in heading, the latter swinging the position sideways).
   double gps_lead_sigma_m = 0.2;
+  /// The share follows the map's uncertainty (issue 11: "adds frames only where the map is
+  /// thin"): a place whose map frame's claimed position sigma is above thin_sigma_m keeps
+  /// taking passes of visitors beyond visits_per_frame, up to thin_max_passes, until the
+  /// sigma those passes give falls below the level; elsewhere revisits are ghosts as before.
+  /// The sigma is the map frame's marginal after the last whole-network solve, each pass of
+  /// visitors since taken as an independent one (pass_share). thin_max_passes <=
+  /// visits_per_frame: the fixed share alone.
+  double thin_sigma_m = 0.3;
+  int thin_max_passes = 3;
 };
+
+/// The passes of visitors a place takes: visits_per_frame, and more while its map frame's
+/// position sigma is above thin_sigma_m, at most thin_max_passes. `sigma_m` is the map
+/// frame's marginal position sigma (sqrt of the trace of its x-y block) when its place had
+/// `sigma_passes` passes; n independent passes of equal information hold it to
+/// sigma_m sqrt((1 + sigma_passes) / (1 + n)) (the map frame's own pass counts one). A place
+/// without a marginal yet (sigma_m <= 0) takes visits_per_frame.
+int pass_share(double sigma_m, int sigma_passes, const FrameBudgetConfig& config);
 
 /// True when one of `closures` (links from a map frame to frame k) places frame k within
 /// the budget's radius and heading of that map frame.

@@ -130,6 +130,12 @@ struct RegistrationCosts {
   /// registration (the path over which its sigma reaches budget.gps_lead_sigma_m, at most
   /// budget.gps_lead_m).
   double gps_lead_m = 0.0;
+  /// The budget's share by the map's uncertainty (budget.thin_sigma_m): the marginals of the
+  /// whole-network solves while registering (their CPU time, inside global_solves_s) and
+  /// the visitors a fixed share of visits_per_frame would have made ghosts.
+  double marginals_s = 0.0;
+  std::size_t thin_visitors = 0;
+  std::size_t marginal_solves = 0;  ///< whole-network solves whose marginals were read for the budget
 };
 
 /// One input frame's final pose: its drive, its own timestamp (before the drives'

@@ -49,13 +49,14 @@ bool Builder::follow_on_map(int k, bool near_gps, bool* resolve) {
   return true;
 }
 
-// A place is saturated when its map frame has had its share of passes of visitors: the
-// last pass of its share finishes its visit, a pass beyond it (a visitor near a GPS
-// window, one that failed to follow) starts no visit of its own.
-bool Builder::saturated(int place, bool near_gps, int k) const {
+// A place is saturated when its map frame has had its share of passes of visitors (more
+// where the map is thin: pass_share): the last pass of its share finishes its visit, a
+// pass beyond it (a visitor near a GPS window, one that failed to follow) starts no visit
+// of its own.
+bool Builder::saturated(int place, bool near_gps, int k, bool fixed_share) const {
   if (near_gps || place < 0) return false;
   const Place& p = places_[static_cast<std::size_t>(place)];
-  const int share = config_.budget.visits_per_frame;
+  const int share = fixed_share ? config_.budget.visits_per_frame : pass_share(p.sigma_m, p.sigma_passes, config_.budget);
   return p.passes > share || (p.passes == share && !same_pass(p.last_pass_m, k));
 }
 
@@ -173,6 +174,7 @@ void Builder::place_frame(int k, const std::vector<Link>& closures, bool near_gp
     me.role = ghost ? Role::kGhost : Role::kVisitor;
     ++result_.revisits;
     if (ghost) ++result_.ghosts;
+    if (!ghost && !closures.empty() && saturated(place, near_gps, k, true)) ++result_.costs.thin_visitors;
     if (!ghost && !closures.empty()) count_visit(k, place, closures);  // no closure: it refines nothing
   }
   if (me.role != Role::kGhost && role(k - 1) == Role::kGhost) promote(k - 1);

@@ -21,6 +21,10 @@ struct Place {
   int passes = 0;               ///< passes of visitor frames about this map frame (the budget)
   double last_pass_m = -1e18;
   std::vector<Link> closures;  ///< a ghost's closures, for when it rejoins the network
+  /// A map frame's marginal position sigma after the last whole-network solve (0: none yet)
+  /// and its place's passes then (the budget's share follows it: pass_share).
+  double sigma_m = 0.0;
+  int sigma_passes = 0;
 };
 
 }  // namespace umbra::mapping

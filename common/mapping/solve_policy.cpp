@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <utility>
 
 #include "core/angles.hpp"
@@ -145,6 +146,9 @@ optimization::OptimizationResult Builder::solve(int node_limit, Solve mode, int 
     if (k < first_free || role(k) == Role::kGhost) oc.fixed_nodes.push_back(k);
   if (!oc.fixed_nodes.empty() && !graph.has_absolute_constraints()) oc.fixed_nodes.push_back(0);
   oc.compute_covariances = final && config_.optimizer.compute_covariances;
+  // While registering, the whole network's marginals tell the budget where the map is thin.
+  const bool marginals = mode == Solve::kIncremental && first_free == 0 && thin_rule();
+  oc.compute_covariances = oc.compute_covariances || marginals;
   if (mode == Solve::kIncremental) oc.max_rounds = std::min(oc.max_rounds, 3);
   const auto t0 = Clock::now();
   optimization::OptimizationResult r = optimization::optimize(graph, oc);
@@ -153,10 +157,33 @@ optimization::OptimizationResult Builder::solve(int node_limit, Solve mode, int 
   if (r.ok()) {
     for (int k = 0; k < node_limit; ++k) network_.pose(k) = r.poses[static_cast<std::size_t>(k)];
     if (!final) grid_.rebuild(map_frames_, network_.poses());  // the map frames moved
+    if (marginals) {
+      note_marginals(r.covariances);
+      ++result_.costs.marginal_solves;
+      result_.costs.marginals_s += r.times.covariance_s;
+    }
   }
   if (mode == Solve::kIncremental) count_incremental_solve(first_free > 0, seconds, process_cpu_s() - c0);
   if (!final) result_.working_rounds += static_cast<std::size_t>(r.rounds);
   return r;
+}
+
+bool Builder::thin_rule() const {
+  const FrameBudgetConfig& fb = config_.budget;
+  return fb.enabled && fb.thin_max_passes > std::max(0, fb.visits_per_frame);
+}
+
+// Each map frame's position sigma (sqrt of the trace of its x-y marginal) and its place's
+// passes at this solve: the budget's share of visitor passes follows them (pass_share).
+void Builder::note_marginals(const std::vector<Eigen::Matrix3d>& covariances) {
+  for (int k : map_frames_) {
+    if (static_cast<std::size_t>(k) >= covariances.size()) continue;
+    const Eigen::Matrix3d& c = covariances[static_cast<std::size_t>(k)];
+    const double variance_m2 = c(0, 0) + c(1, 1);
+    if (!(variance_m2 > 0.0)) continue;  // held (fixed) frames have none
+    Place& p = places_[static_cast<std::size_t>(k)];
+    p.sigma_m = std::sqrt(variance_m2), p.sigma_passes = p.passes;
+  }
 }
 
 std::size_t Builder::drop_outliers(const std::vector<double>& mahalanobis) {

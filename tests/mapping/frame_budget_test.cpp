@@ -74,5 +74,31 @@ TEST(FrameBudget, TheRevisitedPlaceIsTheNearestMapFrameToWhereTheClosuresPutTheF
   EXPECT_EQ(revisited_place(network, grid, 11, {far}, true, 1, c), -1);
 }
 
+// The share of visitor passes follows the map's uncertainty: n passes of equal information
+// hold a place to sigma_1 / sqrt(1 + n), sigma_1 its map frame's sigma on its own pass.
+TEST(FrameBudget, AThinPlaceKeepsVisitorsAWellKnownPlaceGetsGhosts) {
+  FrameBudgetConfig c;
+  c.visits_per_frame = 1, c.thin_sigma_m = 0.2, c.thin_max_passes = 3;
+  // Wide: 0.6 m alone is 0.6 / 2 = 0.3 m after three passes, still above: the cap.
+  EXPECT_EQ(pass_share(0.6, 0, c), 3);
+  // Narrow (intel's map frames are within 0.07 m): the fixed share, later passes ghosts.
+  EXPECT_EQ(pass_share(0.05, 0, c), 1);
+  EXPECT_EQ(pass_share(0.2, 0, c), 1);  // at the level: known well enough
+  // 0.3 m alone: 0.212 m after one pass (above 0.2 m), 0.173 m after two: two passes.
+  EXPECT_EQ(pass_share(0.3, 0, c), 2);
+  // The same 0.3 m measured after one pass already is 0.424 m alone: the cap.
+  EXPECT_EQ(pass_share(0.3, 1, c), 3);
+  // 0.3 m measured after two passes is 0.520 m alone: still the cap, never beyond it.
+  EXPECT_EQ(pass_share(0.3, 2, c), 3);
+  // No marginal yet: the fixed share.
+  EXPECT_EQ(pass_share(0.0, 0, c), 1);
+  // The rule off (cap at or below the fixed share) and the budget's fixed share 0.
+  c.thin_max_passes = 1;
+  EXPECT_EQ(pass_share(0.6, 0, c), 1);
+  c.visits_per_frame = 0, c.thin_max_passes = 2;
+  EXPECT_EQ(pass_share(0.05, 0, c), 0);
+  EXPECT_EQ(pass_share(0.25, 0, c), 1);  // 0.25 / sqrt(2) = 0.177 m after one pass
+}
+
 }  // namespace
 }  // namespace umbra::mapping
