@@ -55,7 +55,9 @@ struct FrameBudgetConfig {
   /// sigma those passes give falls below the level; elsewhere revisits are ghosts as before.
   /// The sigma is the map frame's marginal after the last whole-network solve, each pass of
   /// visitors since taken as an independent one (pass_share). thin_max_passes <=
-  /// visits_per_frame: the fixed share alone.
+  /// visits_per_frame: the fixed share alone. A fixed metre level (the claimed sigmas are
+  /// not calibrated while registering): the city loop's lap-1 map frames claim 0.4-0.6 m
+  /// mid-loop, the real drives' maps at most 0.07 m (README, issue 11: 0.2 and 0.25 m measured).
   double thin_sigma_m = 0.3;
   int thin_max_passes = 3;
 };

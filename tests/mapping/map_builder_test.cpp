@@ -189,6 +189,37 @@ TEST(MapBuilder, LapsOnOtherLinesRevisitTheFirstLapsPlaces) {
   for (const auto& e : r.edges) EXPECT_LT(static_cast<std::size_t>(std::max(e.from, e.to)), r.map_frames.size());
 }
 
+// The share of visitor passes follows the map's uncertainty (budget.thin_sigma_m): where
+// every map frame's marginal is above the level (1 mm), laps 3 and 4 stay visitors (their
+// passes 2 and 3, the cap); where none is (1 km), they are ghosts as with the fixed share.
+TEST(MapBuilder, AThinMapKeepsItsVisitorsAWellKnownOneGetsGhosts) {
+  const SyntheticDrive d = make_drive_along(laps_on_lines({0.0, 1.2, -1.2, 0.8}), true);
+  const std::size_t lap = d.frames.size() / 4;
+  MappingConfig config;
+  config.budget.gps_lead_m = 50.0;
+  // The marginals come from the whole-network solves while registering: here the laps'
+  // closures correct too little for any solve, so every closure solves (the whole network
+  // for a closure onto a place not revisited before, at most once per 25 m).
+  config.loops.reoptimise_correction_m = 0.0;
+  config.budget.thin_max_passes = 1;  // the fixed share alone
+  const MappingResult fixed = build_map(d.frames, d.gps, config);
+  config.budget.thin_max_passes = 3;
+  config.budget.thin_sigma_m = 1000.0;
+  const MappingResult known = build_map(d.frames, d.gps, config);
+  config.budget.thin_sigma_m = 0.001;
+  const MappingResult thin = build_map(d.frames, d.gps, config);
+  ASSERT_TRUE(fixed.ok && known.ok && thin.ok) << fixed.message << known.message << thin.message;
+  EXPECT_EQ(fixed.costs.marginal_solves, 0u);  // the rule off reads no marginals
+  EXPECT_GT(known.costs.marginal_solves, 0u);
+  EXPECT_EQ(known.costs.thin_visitors, 0u);
+  EXPECT_EQ(known.ghosts, fixed.ghosts);
+  EXPECT_GT(fixed.ghosts, lap);
+  EXPECT_GT(thin.costs.thin_visitors, lap);
+  EXPECT_EQ(thin.ghosts, 0u);
+  EXPECT_EQ(thin.map_frames.size() + thin.revisits, d.frames.size());
+  EXPECT_LT(rmse(thin.poses, truth_of_map_frames(d, thin)), 0.10);
+}
+
 // Within budget.gps_lead_m before a GPS window no frame is a ghost when the chain into the
 // exit window is trusted that far (gps_lead_sigma_m): the whole 768 m drive here.
 TEST(MapBuilder, NoGhostsOnTheWayIntoAGpsWindow) {
