@@ -133,6 +133,8 @@ icp:
   point_range_noise_m: 0.0
   # point noise model: the laser's bearing sigma [deg] ([0.0, 5.0])
   point_bearing_noise_deg: 0.0
+  # what the map claims about each match: probe its cost this far along the weakest and strongest directions and widen the claim where the weakest holds less than its linearised information (0: the claim is the covariance; the estimate never uses it) [m] ([0.0, 10.0])
+  claim_probe_step_m: 0.3
 
 network:
   # registration covariances are inflated by this before entering the network ([0.001, 1e+06])
@@ -153,6 +155,10 @@ network:
   calibration_rounds: 3
   # the frames' covariances count the registrations of one scan as one (covariance intersection: their errors are shared) (true | false)
   shared_scan_errors: true
+  # the frames' covariances take each registration's claim (icp.claim_probe_step_m: wider along a direction its scans hardly constrain) in place of the covariance the estimate weighs it by (true | false)
+  claim_weak_directions: true
+  # ... as the covariance of the estimate made with the estimate's weights (A^-1 J'WRWJ A^-1; false: the plain (J'R^-1 J)^-1, which understates it) (true | false)
+  claim_sandwich: true
   sequential:
     # register each frame with this many predecessors [frames] ([1.0, 100.0])
     neighbours: 3

@@ -46,6 +46,10 @@ config::ParamSet bind(MapperConfig& c) {
   p.add("odometry.max_gap_s", &c.max_odometry_gap_s, {0.0, 3600.0}, "s",
         "scans and fixes farther in time from any odometry message are dropped");
   config::bind(p, "icp", c.mapping.icp);
+  p.add("icp.claim_probe_step_m", &c.mapping.icp.claim_probe_step_m, {0.0, 10.0}, "m",
+        "what the map claims about each match: probe its cost this far along the weakest and strongest directions "
+        "and widen the claim where the weakest holds less than its linearised information (0: the claim is the "
+        "covariance; the estimate never uses it)");
   config::bind_network(p, "network", c.mapping);
   config::bind(p, "gps", c.gps_filter);
   config::bind(p, "gps", c.mapping.gps);

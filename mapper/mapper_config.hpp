@@ -19,6 +19,9 @@ struct MapperConfig {
     // mapper keeps the linearised information. The localizer, which fuses single
     // matches, keeps the probe on.
     mapping.icp.probe_step_m = 0.0;
+    // What the map claims keeps the probe's measure of the weakest direction (the frames'
+    // covariances only, mapping/covariance_calibration.hpp, part 3).
+    mapping.icp.claim_probe_step_m = 0.3;
   }
   config::MountingConfig mounting;
   scan::PreprocessConfig scan;

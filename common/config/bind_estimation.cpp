@@ -153,6 +153,12 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
   p.add(k + "calibration_rounds", &c.calibration.rounds, {0, 20}, "count", "variance component rounds at most");
   p.add(k + "shared_scan_errors", &c.calibration.shared_scan_errors,
         "the frames' covariances count the registrations of one scan as one (covariance intersection: their errors are shared)");
+  p.add(k + "claim_weak_directions", &c.calibration.claim_weak_directions,
+        "the frames' covariances take each registration's claim (icp.claim_probe_step_m: wider along a direction its "
+        "scans hardly constrain) in place of the covariance the estimate weighs it by");
+  p.add(k + "claim_sandwich", &c.calibration.claim_sandwich,
+        "... as the covariance of the estimate made with the estimate's weights (A^-1 J'WRWJ A^-1; false: the plain "
+        "(J'R^-1 J)^-1, which understates it)");
   p.add(k + "sequential.neighbours", &c.sequential.neighbours, {1, 100}, "frames",
         "register each frame with this many predecessors");
   p.add(k + "sequential.local_map_path_m", &c.sequential.local_map_path_m, {0.0, 1000.0}, "m",

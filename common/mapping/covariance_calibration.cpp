@@ -12,6 +12,13 @@ namespace {
 
 bool registration(const Link& l) { return l.kind != NetworkEdge::Kind::kOdometry; }
 
+// What a link's claim adds to its covariance (Link::claim_covariance), symmetric.
+Eigen::Matrix3d claim_extra(const Link& l) {
+  if (l.claim_covariance.isZero(0.0)) return Eigen::Matrix3d::Zero();
+  const Eigen::Matrix3d d = l.claim_covariance - l.covariance;
+  return 0.5 * (d + d.transpose());
+}
+
 }  // namespace
 
 double registration_redundancy(const std::vector<Link>& links, const optimization::OptimizationResult& solved) {
@@ -64,7 +71,7 @@ void shared_error_covariances(const optimization::PoseGraph& graph, const std::v
                               const optimization::OptimizerConfig& optimizer,
                               const CovarianceCalibrationConfig& config, optimization::OptimizationResult* r) {
   if (!r->ok() || r->covariances.empty() || graph.relative.size() < links.size()) return;
-  if (!config.enabled && !config.shared_scan_errors) return;
+  if (!config.enabled && !config.shared_scan_errors && !config.claim_weak_directions) return;
   const double level =
       config.enabled ? registration_variance_factor(links, r->mahalanobis.relative, registration_redundancy(links, *r))
                      : 1.0;
@@ -72,13 +79,28 @@ void shared_error_covariances(const optimization::PoseGraph& graph, const std::v
       config.shared_scan_errors ? shared_error_factors(links) : std::vector<double>(links.size(), 1.0);
   optimization::PoseGraph honest = graph;
   honest.initial_poses = r->poses;
-  for (std::size_t i = 0; i < links.size(); ++i)
-    if (registration(links[i])) honest.relative[i].covariance *= level * shared[i];
+  // Per relative constraint, what the claim adds to its honest covariance.
+  std::vector<Eigen::Matrix3d> extra(graph.relative.size(), Eigen::Matrix3d::Zero());
+  bool any_extra = false;
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    if (!registration(links[i])) continue;
+    const double f = level * shared[i];
+    honest.relative[i].covariance *= f;
+    if (!config.claim_weak_directions) continue;
+    // The claim's extra is absolute (the slide a prediction allows): it takes the shared
+    // errors' factor (the links of one scan slide together) but no variance level.
+    extra[i] = shared[i] * claim_extra(links[i]);
+    any_extra = any_extra || !extra[i].isZero(0.0);
+    if (!config.claim_sandwich) honest.relative[i].covariance += extra[i];
+  }
   optimization::OptimizerConfig oc = optimizer;
   oc.max_rounds = 0;  // the marginals at the estimate, no update
   oc.compute_covariances = true;
   optimization::OptimizationResult s = optimization::optimize(honest, oc);
-  if (s.ok() && s.covariances.size() == r->covariances.size()) r->covariances = std::move(s.covariances);
+  if (!s.ok() || s.covariances.size() != r->covariances.size()) return;
+  if (config.claim_sandwich && any_extra && claim_sandwich_terms(graph, extra, optimizer, *r, &s.covariances) < 0)
+    return;
+  r->covariances = std::move(s.covariances);
 }
 
 }  // namespace umbra::mapping

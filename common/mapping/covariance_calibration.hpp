@@ -34,6 +34,15 @@ struct CovarianceCalibrationConfig {
   double tolerance = 0.1;
   /// Fuse the registrations of one scan as covariance intersection (part 2 above).
   bool shared_scan_errors = true;
+  /// Part 3: the frames' covariances take each registration link's claim covariance
+  /// (Link::claim_covariance: wider along a direction its scan pair hardly constrains)
+  /// instead of the covariance the estimate weighs it by.
+  bool claim_weak_directions = true;
+  /// ... as the covariance of the estimate the solve made (the sandwich): the estimate
+  /// weighs a link by W = C^-1 while its error has the claim's covariance R, so its
+  /// covariance is A^-1 (J^T W R W J) A^-1 with A = J^T W J, which (J^T R^-1 J)^-1 (false)
+  /// understates where the estimate trusts a link that holds little (claim_sandwich_terms).
+  bool claim_sandwich = true;
 };
 
 /// Median of chi-square with 3 degrees of freedom.
@@ -69,12 +78,27 @@ int calibrate_registration(const std::vector<Link>& links, const CovarianceCalib
 ///    redundancy (registration_variance_factor with registration_redundancy): the
 ///    calibration rounds (calibrate_registration) set the links' weights in the solves
 ///    by the plain median, which a solved network's residuals understate;
-///  - with config.shared_scan_errors, its shared_error_factors() (part 2).
+///  - with config.shared_scan_errors, its shared_error_factors() (part 2);
+/// with config.claim_weak_directions its claim covariance in place of its covariance
+/// (part 3; with config.claim_sandwich through claim_sandwich_terms).
 /// The estimate keeps its weights; only what the map claims about it changes. Nothing
 /// changes when `r` failed or holds no covariances, or when the factorisation fails.
 void shared_error_covariances(const optimization::PoseGraph& graph, const std::vector<Link>& links,
                               const optimization::OptimizerConfig& optimizer,
                               const CovarianceCalibrationConfig& config, optimization::OptimizationResult* r);
+
+/// Part 3, the sandwich. The estimate's error is A^-1 J^T W e for errors e of the
+/// constraints (A = J^T W J, the final solve's normal matrix at `r.poses`, W its weights);
+/// with e of covariance R0 + D (R0 per constraint, D[i] added to relative constraint i)
+/// its covariance is A^-1 J^T W R0 W J A^-1 + sum_i A^-1 J_i^T W_i D[i] W_i J_i A^-1. The
+/// first part is taken as (J^T R0^-1 J)^-1 (the same when R0 is W^-1 times one factor);
+/// this adds the second to `*covariances` (per node of `graph`, as r.covariances): each
+/// D[i] = sum d d^T by its eigenvectors, one solve with A's Cholesky factor per d (none
+/// where D[i] is zero). Returns the solves, -1 when A's factorisation fails (then
+/// `*covariances` is left alone).
+int claim_sandwich_terms(const optimization::PoseGraph& graph, const std::vector<Eigen::Matrix3d>& extra,
+                         const optimization::OptimizerConfig& optimizer, const optimization::OptimizationResult& r,
+                         std::vector<Eigen::Matrix3d>* covariances);
 
 /// Per link, the factor its covariance takes in the final solve: the number of
 /// registration links of the same scan (the later frame: max(from, to)) against earlier

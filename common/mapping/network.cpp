@@ -85,7 +85,7 @@ bool Network::try_link(const registration::ReferenceScan& reference, int i, int 
                        double covariance_scale) {
   const registration::IcpResult r = registration::align(reference, frame(k).scan, prior, icp);
   if (!r.trusted || r.inlier_ratio < min_inlier) return false;
-  add({i, k, r.pose, covariance_scale * r.covariance, kind});
+  add({i, k, r.pose, covariance_scale * r.covariance, kind, claim(r, covariance_scale)});
   return true;
 }
 

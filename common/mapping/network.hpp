@@ -30,7 +30,18 @@ struct Link {
   Pose2 measurement;
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
   NetworkEdge::Kind kind = NetworkEdge::Kind::kSequential;
+  /// What the map claims about the link (claim()): wider than `covariance` along a
+  /// direction the scan pair hardly constrains. Only the frames' covariances use it
+  /// (covariance_calibration.hpp); zero: the same as `covariance`.
+  Eigen::Matrix3d claim_covariance = Eigen::Matrix3d::Zero();
 };
+
+/// A match's claim for Link::claim_covariance: its covariance times `covariance_scale`
+/// (as the link's) plus what the claim probe added, which is absolute (the slide the
+/// prediction allows) and takes no scale.
+inline Eigen::Matrix3d claim(const registration::IcpResult& r, double covariance_scale) {
+  return covariance_scale * r.covariance + (r.claim_covariance - r.covariance);
+}
 
 struct ConstraintCounts {
   std::size_t tried = 0;

@@ -56,6 +56,24 @@ unsigned trust_tests(const IcpResult& r, const IcpPrior& prior, const IcpConfig&
   return failures;
 }
 
+// The claim probe (IcpConfig::claim_probe_step_m) at the final pose: what a map claims
+// about the match; the estimate is left alone.
+void claim(const ReferenceScan& reference, const ScanPoints& source, const IcpPrior& prior,
+           const IcpConfig& config, double lever, IcpResult* result) {
+  std::vector<Correspondence> pairs;
+  find_correspondences(reference, source, result->pose, prior, config, &pairs);
+  if (weigh_correspondences(&pairs, config.m_estimator) < 3) return;
+  const Information info = accumulate(reference, source, pairs, result->pose, config.metric);
+  if (!(info.weight_sum > 0.0)) return;
+  IcpConfig probing = config;
+  probing.probe_step_m = config.claim_probe_step_m;
+  const DirectionProbe probe =
+      probe_directions(reference, source, result->pose, prior, pairs, info, lever, result->rms_residual_m, probing);
+  if (!probe.probed) return;
+  result->claim_probe_ratio = probe.ratio;
+  result->claim_covariance = claim_covariance(result->covariance, info, lever, probe, prior, config);
+}
+
 }  // namespace
 
 IcpResult align(const ReferenceScan& reference, const ScanPoints& source, const IcpPrior& prior,
@@ -134,6 +152,9 @@ IcpResult align(const ReferenceScan& reference, const ScanPoints& source, const 
   result.trust_failures = trust_tests(result, prior, config);
   if (!numerical_ok) result.trust_failures |= kNumericalFailure;
   result.trusted = result.trust_failures == kTrustOk;
+  result.claim_covariance = result.covariance;
+  if (result.trusted && config.claim_probe_step_m > 0.0 && !result.degenerate)
+    claim(reference, source, prior, config, lever, &result);
   return result;
 }
 

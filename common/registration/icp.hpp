@@ -67,6 +67,13 @@ struct IcpConfig {
   /// grazing incidence carry what they are worth and the covariance follows.
   double point_range_noise_m = 0.0;
   double point_bearing_noise_deg = 0.0;
+  /// What the map claims, not the estimate (IcpResult::claim_covariance): after a trusted
+  /// match, the cost is probed at +-claim_probe_step_m along the weakest and strongest
+  /// directions (as probe_step_m does) and the claim keeps at most (weakest rise /
+  /// strongest rise) times the strongest information along the weakest direction, its
+  /// variance there at most what the prediction's gate lets ICP slide (claim_covariance()
+  /// in icp_steps.hpp). 0: the claim is the covariance.
+  double claim_probe_step_m = 0.0;
 };
 
 /// The prediction (from odometry or the current map estimate) that starts ICP and
@@ -102,6 +109,11 @@ struct IcpResult {
   /// IcpConfig::degeneracy_ratio the weakest direction is unconstrained.
   double information_ratio = 1.0;
   double probe_ratio = 1.0;  ///< cost rise along the weakest / along the strongest direction
+  /// Covariance for what a map claims about the match (IcpConfig::claim_probe_step_m):
+  /// `covariance` widened along the weakest direction where the probed cost says the
+  /// linearised information is not there. Equal to `covariance` without the claim probe.
+  Eigen::Matrix3d claim_covariance = Eigen::Matrix3d::Identity();
+  double claim_probe_ratio = 1.0;  ///< the claim probe's weakest / strongest rise (1: not probed)
 };
 
 /// A reference scan ready for matching: its points, normals and search tree.

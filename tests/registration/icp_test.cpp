@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <cmath>
 #include <random>
 
 #include "registration/icp.hpp"
@@ -126,6 +128,51 @@ TEST(Icp, ProbeSaysACorridorGivesNoConstraintAlongItAndARoomDoes) {
     EXPECT_GT(r.probe_ratio, 0.2);
     EXPECT_FALSE(r.degenerate);
     EXPECT_LT(translation_distance(r.pose, Pose2(0.5, 0.2, 0.1)), 0.01);
+  }
+}
+
+TEST(Icp, ClaimProbeWidensTheClaimAlongACorridorNotTheEstimateNorARoom) {
+  // The mapper's ICP: no probe for the estimate, the claim probe for what the map claims.
+  IcpConfig off;
+  off.probe_step_m = 0.0;
+  IcpConfig on = off;
+  on.claim_probe_step_m = 0.3;
+  IcpPrior prior;
+  prior.sigma_translation_m = 0.2, prior.sigma_rotation_rad = 0.01;  // lever x 0.01 rad < 0.2 m
+  const double max_var = std::pow(on.gate_sigmas * 0.2, 2) * on.covariance_scale;
+  int widened = 0;
+  for (unsigned seed = 0; seed < 6; ++seed) {
+    const auto world = umbra::testing::corridor_world();
+    const ReferenceScan ref(points_at(world, Pose2(), 0.03, 30 + seed));
+    const ScanPoints src = points_at(world, Pose2(1.0, 0.1, 0.02), 0.03, 40 + seed);
+    prior.guess = Pose2(0.8, 0.05, 0.01);
+    const IcpResult a = align(ref, src, prior, off), b = align(ref, src, prior, on);
+    // The estimate and its covariance are the same to the bit.
+    EXPECT_EQ(a.pose.x, b.pose.x);
+    EXPECT_EQ(a.pose.y, b.pose.y);
+    EXPECT_EQ(a.pose.heading, b.pose.heading);
+    EXPECT_TRUE(a.covariance == b.covariance);
+    EXPECT_TRUE(a.claim_covariance == a.covariance);  // no claim probe: the claim is the covariance
+    if (!b.trusted || b.degenerate) continue;  // a degenerate match claims 100 m along the axis already
+    EXPECT_LT(b.claim_probe_ratio, 0.2) << "seed " << seed;
+    EXPECT_GT(b.claim_covariance(0, 0), 10.0 * b.covariance(0, 0)) << "seed " << seed;
+    EXPECT_LE(b.claim_covariance(0, 0), max_var + b.covariance(0, 0)) << "seed " << seed;
+    // Widened along one direction only, the corridor's axis.
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> added(b.claim_covariance - b.covariance);
+    EXPECT_GT(std::abs(added.eigenvectors().col(2).x()), 0.95) << "seed " << seed;
+    EXPECT_LT(std::abs(added.eigenvalues()(1)), 1e-9 * added.eigenvalues()(2)) << "seed " << seed;
+    ++widened;
+  }
+  EXPECT_GE(widened, 1);  // the Hessian of noisy normals claims the axis on some of them
+  {
+    const auto world = umbra::testing::room_world();
+    const ReferenceScan ref(points_at(world, Pose2(), 0.01, 5));
+    const ScanPoints src = points_at(world, Pose2(0.5, 0.2, 0.1), 0.01, 6);
+    prior.guess = Pose2(0.6, 0.1, 0.08);
+    const IcpResult r = align(ref, src, prior, on);
+    ASSERT_TRUE(r.trusted);
+    EXPECT_GT(r.claim_probe_ratio, 0.2);
+    EXPECT_LT(r.claim_covariance.trace(), 3.0 * r.covariance.trace());
   }
 }
 
