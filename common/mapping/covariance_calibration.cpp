@@ -79,20 +79,26 @@ void shared_error_covariances(const optimization::PoseGraph& graph, const std::v
       config.shared_scan_errors ? shared_error_factors(links) : std::vector<double>(links.size(), 1.0);
   optimization::PoseGraph honest = graph;
   honest.initial_poses = r->poses;
-  // Per relative constraint, what the claim adds to its honest covariance.
+  // Per relative constraint, what the claim adds to its honest covariance: absolute (the
+  // slide a prediction allows), so no variance level; the widened links of one scan may
+  // slide together, so each counts their number (covariance intersection, as part 2).
   std::vector<Eigen::Matrix3d> extra(graph.relative.size(), Eigen::Matrix3d::Zero());
-  bool any_extra = false;
+  std::vector<Link> widened;
+  std::vector<std::size_t> widened_at;
   for (std::size_t i = 0; i < links.size(); ++i) {
     if (!registration(links[i])) continue;
-    const double f = level * shared[i];
-    honest.relative[i].covariance *= f;
+    honest.relative[i].covariance *= level * shared[i];
     if (!config.claim_weak_directions) continue;
-    // The claim's extra is absolute (the slide a prediction allows): it takes the shared
-    // errors' factor (the links of one scan slide together) but no variance level.
-    extra[i] = shared[i] * claim_extra(links[i]);
-    any_extra = any_extra || !extra[i].isZero(0.0);
-    if (!config.claim_sandwich) honest.relative[i].covariance += extra[i];
+    extra[i] = claim_extra(links[i]);
+    if (!extra[i].isZero(0.0)) widened.push_back(links[i]), widened_at.push_back(i);
   }
+  const std::vector<double> together = shared_error_factors(widened);
+  for (std::size_t w = 0; w < widened.size(); ++w) {
+    Eigen::Matrix3d& e = extra[widened_at[w]];
+    e *= together[w];
+    if (!config.claim_sandwich) honest.relative[widened_at[w]].covariance += e;
+  }
+  const bool any_extra = !widened.empty();
   optimization::OptimizerConfig oc = optimizer;
   oc.max_rounds = 0;  // the marginals at the estimate, no update
   oc.compute_covariances = true;

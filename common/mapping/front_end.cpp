@@ -74,7 +74,9 @@ bool FrontEnd::fallback(const registration::ReferenceScan& reference, int j, int
 // from older frames whose own links already carry it: the link keeps the local map's
 // pose and takes the covariance that frame j's scan alone gives at that pose, so the
 // network does not count the same scans several times.
-void FrontEnd::pairwise_covariance(int j, int k, Network* network) const {
+// The claim keeps the bound of the prediction the local-map match was made from
+// (`made_with`), not that of this re-registration's narrow one.
+void FrontEnd::pairwise_covariance(int j, int k, const registration::IcpPrior& made_with, Network* network) const {
   Link& link = network->links().back();
   registration::IcpPrior at;
   at.guess = link.measurement;
@@ -83,7 +85,7 @@ void FrontEnd::pairwise_covariance(int j, int k, Network* network) const {
   const registration::IcpResult r = registration::align(network->reference(j), network->frame(k).scan, at, icp_);
   if (!r.trusted) return;
   link.covariance = covariance_scale_ * r.covariance;
-  link.claim_covariance = claim(r, covariance_scale_);
+  link.claim_covariance = covariance_scale_ * r.covariance + (registration::bounded_claim(r, made_with, icp_) - r.covariance);
 }
 
 void FrontEnd::observe_spread(const Pose2& odometry, const Pose2& registered, const filter::IncrementSigma& sigma) {
@@ -126,9 +128,14 @@ double FrontEnd::add_frame(int k, bool add_odometry, Network* network, bool revi
     const registration::ReferenceScan& reference = local ? submap : network->reference(j);
     bool linked = network->try_link(reference, j, k, prior, NetworkEdge::Kind::kSequential, config_.min_inlier_ratio,
                                     icp_, covariance_scale_);
-    if (!linked && j == k - 1 && config_.correlative_fallback) linked = fallback(reference, j, k, prior, network);
+    registration::IcpPrior made_with = prior;
+    if (!linked && j == k - 1 && config_.correlative_fallback) {
+      linked = fallback(reference, j, k, prior, network);
+      made_with.sigma_translation_m = config_.fallback_refine_sigma_translation_m;  // ICP's prediction after the search
+      made_with.sigma_rotation_rad = deg_to_rad(config_.fallback_refine_sigma_rotation_deg);
+    }
     if (!linked) continue;
-    if (local) pairwise_covariance(j, k, network);
+    if (local) pairwise_covariance(j, k, made_with, network);
     ++stats_.sequential.kept;
     if (j == k - 1) {
       have_previous = true, previous_step = network->links().back().measurement;

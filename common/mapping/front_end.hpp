@@ -88,7 +88,7 @@ class FrontEnd {
   void add_long_links(int k, Network* network);
   bool fallback(const registration::ReferenceScan& reference, int j, int k, const registration::IcpPrior& prior,
                 Network* network);
-  void pairwise_covariance(int j, int k, Network* network) const;
+  void pairwise_covariance(int j, int k, const registration::IcpPrior& made_with, Network* network) const;
   void observe_spread(const Pose2& odometry, const Pose2& registered, const filter::IncrementSigma& sigma);
   filter::MotionNoiseConfig inflated_noise() const;
 

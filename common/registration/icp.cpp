@@ -71,10 +71,17 @@ void claim(const ReferenceScan& reference, const ScanPoints& source, const IcpPr
       probe_directions(reference, source, result->pose, prior, pairs, info, lever, result->rms_residual_m, probing);
   if (!probe.probed) return;
   result->claim_probe_ratio = probe.ratio;
-  result->claim_covariance = claim_covariance(result->covariance, info, lever, probe, prior, config);
+  if (claim_widening(info, lever, probe, config, result)) result->claim_covariance = bounded_claim(*result, prior, config);
 }
 
 }  // namespace
+
+Eigen::Matrix3d bounded_claim(const IcpResult& r, const IcpPrior& prior, const IcpConfig& config) {
+  const Eigen::Vector3d& u = r.claim_direction;
+  if (u.isZero(0.0)) return r.covariance;
+  const double extra = std::min(r.claim_variance, claim_bound(u, prior, config)) - r.claim_estimate_variance;
+  return extra > 0.0 ? Eigen::Matrix3d(r.covariance + extra * u * u.transpose()) : r.covariance;
+}
 
 IcpResult align(const ReferenceScan& reference, const ScanPoints& source, const IcpPrior& prior,
                 const IcpConfig& config) {

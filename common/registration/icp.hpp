@@ -114,7 +114,19 @@ struct IcpResult {
   /// linearised information is not there. Equal to `covariance` without the claim probe.
   Eigen::Matrix3d claim_covariance = Eigen::Matrix3d::Identity();
   double claim_probe_ratio = 1.0;  ///< the claim probe's weakest / strongest rise (1: not probed)
+  /// The claim's widening before its bound (claim_covariance = covariance + max(0,
+  /// min(claim_variance, bound) - estimate variance along it) claim_direction
+  /// claim_direction^T): the weakest direction per unit step (x, y, heading), the
+  /// variance the probe gives along it (infinite: unconstrained) and the covariance's own.
+  Eigen::Vector3d claim_direction = Eigen::Vector3d::Zero();
+  double claim_variance = 0.0;
+  double claim_estimate_variance = 0.0;
 };
+
+/// The claim of `r` with the bound of the prediction `prior` (the one the match was made
+/// from: trust test 3 keeps it within gate_sigmas x the prior's sigma): r.covariance
+/// widened along r.claim_direction (icp_steps.hpp, claim_covariance()).
+Eigen::Matrix3d bounded_claim(const IcpResult& r, const IcpPrior& prior, const IcpConfig& config);
 
 /// A reference scan ready for matching: its points, normals and search tree.
 class ReferenceScan {

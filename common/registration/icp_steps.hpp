@@ -80,17 +80,19 @@ DirectionProbe probe_directions(const ReferenceScan& reference, const ScanPoints
                                 const Information& info, double lever_m,
                                 double rms_residual_m, const IcpConfig& config);
 
-/// The claim covariance of IcpConfig::claim_probe_step_m: `covariance` (the estimate's,
-/// from `info`) plus, along the weakest eigen-direction u of the information, the variance
-/// the probe says is missing: sigma^2 / min(weakest information, probe.ratio x strongest),
-/// 0 information when the probe found the direction unconstrained or off its minimum.
-/// That variance is at most what the prediction allows: trust test 3 keeps the match
-/// within t = gate_sigmas x the prior's sigma of the prediction (along u: its translation
-/// and heading parts each within their gate), anywhere in it (t^2 / 3), around a prediction
-/// off by its own sigma (t / gate_sigmas): (1/3 + 1/gate_sigmas^2) t^2. This bound and
-/// the added variance are absolute (not times covariance_scale). The covariance itself
-/// when the probe did not run or finds the information there.
-Eigen::Matrix3d claim_covariance(const Eigen::Matrix3d& covariance, const Information& info, double lever_m,
-                                 const DirectionProbe& probe, const IcpPrior& prior, const IcpConfig& config);
+/// The widening of IcpConfig::claim_probe_step_m (IcpResult::claim_direction ...): along
+/// the weakest eigen-direction of the information, the variance the probe says:
+/// sigma^2 / (probe.ratio x strongest information), infinite when the probe found the
+/// direction flat or off its minimum; false when the probe did not run or finds the
+/// Hessian's information there (nothing to widen).
+bool claim_widening(const Information& info, double lever_m, const DirectionProbe& probe, const IcpConfig& config,
+                    IcpResult* result);
+
+/// The largest variance a match may claim along `direction` (per unit step: x, y,
+/// heading): trust test 3 keeps it within t = gate_sigmas x the prior's sigma of the
+/// prediction (along the direction: its translation and heading parts each within their
+/// gate), anywhere in it (t^2 / 3), around a prediction off by its own sigma
+/// (t / gate_sigmas): (1/3 + 1/gate_sigmas^2) t^2. Absolute (not times covariance_scale).
+double claim_bound(const Eigen::Vector3d& direction, const IcpPrior& prior, const IcpConfig& config);
 
 }  // namespace umbra::registration

@@ -60,30 +60,33 @@ DirectionProbe probe_directions(const ReferenceScan& reference, const ScanPoints
   return out;
 }
 
-Eigen::Matrix3d claim_covariance(const Eigen::Matrix3d& covariance, const Information& info, double lever_m,
-                                 const DirectionProbe& probe, const IcpPrior& prior, const IcpConfig& config) {
-  if (!probe.probed) return covariance;
+bool claim_widening(const Information& info, double lever_m, const DirectionProbe& probe, const IcpConfig& config,
+                    IcpResult* result) {
+  if (!probe.probed) return false;
   const double lever = std::max(lever_m, 1e-3);
   // Scaled space z = (x, y, lever * heading): (x, y, heading) = S z.
   const Eigen::Matrix3d S = Eigen::Vector3d(1.0, 1.0, 1.0 / lever).asDiagonal();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(S * info.H * S);
-  if (eig.info() != Eigen::Success) return covariance;
+  if (eig.info() != Eigen::Success) return false;
   const double weakest = std::max(0.0, eig.eigenvalues()(0));
   const double dof = info.lambda_sum * info.residual_dims - 3.0;
   const double sigma2 = dof > 0.0 ? info.weighted_sq_sum / dof : 1.0;  // as estimate_covariance
-  const double cap = probe.off_minimum || probe.ratio < config.unconstrained_probe_ratio
+  const double cap = probe.off_minimum || !(probe.ratio > 0.0)
                          ? 0.0
                          : probe.ratio * probe.strongest_eigenvalue;
-  if (!(cap < weakest) || !(weakest > 0.0)) return covariance;
-  const Eigen::Vector3d u = S * eig.eigenvectors().col(0);  // per unit step along the direction
+  if (!(cap < weakest) || !(weakest > 0.0)) return false;
+  result->claim_direction = S * eig.eigenvectors().col(0);
+  result->claim_variance = cap > 0.0 ? sigma2 / cap : std::numeric_limits<double>::infinity();
+  result->claim_estimate_variance = config.covariance_scale * sigma2 / weakest;
+  return true;
+}
+
+double claim_bound(const Eigen::Vector3d& direction, const IcpPrior& prior, const IcpConfig& config) {
   const double gate = std::max(config.gate_sigmas, 1e-3);
-  const double t_max = std::min(gate * prior.sigma_translation_m / std::max(std::hypot(u.x(), u.y()), 1e-9),
-                                gate * prior.sigma_rotation_rad / std::max(std::abs(u.z()), 1e-12));
-  const double max_var = (1.0 / 3.0 + 1.0 / (gate * gate)) * t_max * t_max;
-  const double claimed = cap > 0.0 ? std::min(sigma2 / cap, max_var) : max_var;
-  const double extra = claimed - config.covariance_scale * sigma2 / weakest;
-  if (!(extra > 0.0)) return covariance;
-  return covariance + extra * u * u.transpose();
+  const double t_max =
+      std::min(gate * prior.sigma_translation_m / std::max(std::hypot(direction.x(), direction.y()), 1e-9),
+               gate * prior.sigma_rotation_rad / std::max(std::abs(direction.z()), 1e-12));
+  return (1.0 / 3.0 + 1.0 / (gate * gate)) * t_max * t_max;
 }
 
 }  // namespace umbra::registration

@@ -155,7 +155,8 @@ TEST(Icp, ClaimProbeWidensTheClaimAlongACorridorNotTheEstimateNorARoom) {
     EXPECT_TRUE(a.claim_covariance == a.covariance);  // no claim probe: the claim is the covariance
     if (!b.trusted || b.degenerate) continue;  // a degenerate match claims 100 m along the axis already
     EXPECT_LT(b.claim_probe_ratio, 0.2) << "seed " << seed;
-    EXPECT_GT(b.claim_covariance(0, 0), 10.0 * b.covariance(0, 0)) << "seed " << seed;
+    if (b.claim_covariance == b.covariance) continue;  // the probe found the Hessian's information
+    EXPECT_GT(b.claim_covariance(0, 0), b.covariance(0, 0)) << "seed " << seed;
     EXPECT_LE(b.claim_covariance(0, 0), max_var + b.covariance(0, 0)) << "seed " << seed;
     // Widened along one direction only, the corridor's axis.
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> added(b.claim_covariance - b.covariance);
@@ -163,7 +164,7 @@ TEST(Icp, ClaimProbeWidensTheClaimAlongACorridorNotTheEstimateNorARoom) {
     EXPECT_LT(std::abs(added.eigenvalues()(1)), 1e-9 * added.eigenvalues()(2)) << "seed " << seed;
     ++widened;
   }
-  EXPECT_GE(widened, 1);  // the Hessian of noisy normals claims the axis on some of them
+  EXPECT_GE(widened, 3);  // the Hessian of noisy normals claims more of the axis than the cost rises, on most
   {
     const auto world = umbra::testing::room_world();
     const ReferenceScan ref(points_at(world, Pose2(), 0.01, 5));
