@@ -126,8 +126,12 @@ double FrontEnd::add_frame(int k, bool add_odometry, Network* network, bool revi
     const bool local = j == k - 1 && config_.local_map_path_m > 0.0;
     const registration::ReferenceScan submap = local ? local_map(*network, j) : registration::ReferenceScan();
     const registration::ReferenceScan& reference = local ? submap : network->reference(j);
+    // A local-map link takes its covariance and its claim from frame j's scan alone
+    // (pairwise_covariance): no claim probe on the local map.
+    registration::IcpConfig icp = icp_;
+    if (local) icp.claim_probe_step_m = 0.0;
     bool linked = network->try_link(reference, j, k, prior, NetworkEdge::Kind::kSequential, config_.min_inlier_ratio,
-                                    icp_, covariance_scale_);
+                                    icp, covariance_scale_);
     registration::IcpPrior made_with = prior;
     if (!linked && j == k - 1 && config_.correlative_fallback) {
       linked = fallback(reference, j, k, prior, network);

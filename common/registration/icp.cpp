@@ -56,14 +56,12 @@ unsigned trust_tests(const IcpResult& r, const IcpPrior& prior, const IcpConfig&
   return failures;
 }
 
-// The claim probe (IcpConfig::claim_probe_step_m) at the final pose: what a map claims
-// about the match; the estimate is left alone.
+// The claim probe (IcpConfig::claim_probe_step_m) at the final pose (where `pairs` and
+// `info` are: a match that is not degenerate keeps it): what a map claims about the
+// match; the estimate is left alone.
 void claim(const ReferenceScan& reference, const ScanPoints& source, const IcpPrior& prior,
-           const IcpConfig& config, double lever, IcpResult* result) {
-  std::vector<Correspondence> pairs;
-  find_correspondences(reference, source, result->pose, prior, config, &pairs);
-  if (weigh_correspondences(&pairs, config.m_estimator) < 3) return;
-  const Information info = accumulate(reference, source, pairs, result->pose, config.metric);
+           const std::vector<Correspondence>& pairs, const Information& info, const IcpConfig& config, double lever,
+           IcpResult* result) {
   if (!(info.weight_sum > 0.0)) return;
   IcpConfig probing = config;
   probing.probe_step_m = config.claim_probe_step_m;
@@ -161,7 +159,7 @@ IcpResult align(const ReferenceScan& reference, const ScanPoints& source, const 
   result.trusted = result.trust_failures == kTrustOk;
   result.claim_covariance = result.covariance;
   if (result.trusted && config.claim_probe_step_m > 0.0 && !result.degenerate)
-    claim(reference, source, prior, config, lever, &result);
+    claim(reference, source, prior, pairs, info, config, lever, &result);
   return result;
 }
 

@@ -86,7 +86,7 @@ double claim_bound(const Eigen::Vector3d& direction, const IcpPrior& prior, cons
   const double t_max =
       std::min(gate * prior.sigma_translation_m / std::max(std::hypot(direction.x(), direction.y()), 1e-9),
                gate * prior.sigma_rotation_rad / std::max(std::abs(direction.z()), 1e-12));
-  return (1.0 / 3.0 + 1.0 / (gate * gate)) * t_max * t_max;
+  return t_max * t_max / 3.0;
 }
 
 }  // namespace umbra::registration
