@@ -71,8 +71,8 @@ struct IcpConfig {
   /// match, the cost is probed at +-claim_probe_step_m along the weakest and strongest
   /// directions (as probe_step_m does) and the claim keeps at most (weakest rise /
   /// strongest rise) times the strongest information along the weakest direction, its
-  /// variance there at most what the prediction's gate lets ICP slide (claim_covariance()
-  /// in icp_steps.hpp). 0: the claim is the covariance.
+  /// variance there at most what the prediction's gate lets ICP slide (claim_widening()
+  /// and claim_bound() in icp_steps.hpp). 0: the claim is the covariance.
   double claim_probe_step_m = 0.0;
 };
 
@@ -125,7 +125,7 @@ struct IcpResult {
 
 /// The claim of `r` with the bound of the prediction `prior` (the one the match was made
 /// from: trust test 3 keeps it within gate_sigmas x the prior's sigma): r.covariance
-/// widened along r.claim_direction (icp_steps.hpp, claim_covariance()).
+/// widened along r.claim_direction (icp_steps.hpp, claim_bound()).
 Eigen::Matrix3d bounded_claim(const IcpResult& r, const IcpPrior& prior, const IcpConfig& config);
 
 /// A reference scan ready for matching: its points, normals and search tree.
