@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/angles.hpp"
 #include "mapping/covariance_calibration.hpp"
 #include "optimization/constraints.hpp"
 #include "optimization/pose_graph.hpp"
@@ -135,8 +136,8 @@ TEST(ClaimCovariance, SandwichMatchesADenseReferenceOnASmallGraph) {
   std::normal_distribution<double> unit(0.0, 1.0);
   std::vector<Pose2> truth;
   for (int k = 0; k < 8; ++k) {
-    const double a = 2.0 * M_PI * k / 8.0;
-    truth.emplace_back(4.0 * std::cos(a), 4.0 * std::sin(a), a + M_PI / 2.0);
+    const double a = 2.0 * kPi * k / 8.0;
+    truth.emplace_back(4.0 * std::cos(a), 4.0 * std::sin(a), a + kPi / 2.0);
   }
   std::vector<Link> links;
   auto add = [&](int i, int j, Kind kind, double widen) {
