@@ -12,6 +12,13 @@ namespace {
 
 bool registration(const Link& l) { return l.kind != NetworkEdge::Kind::kOdometry; }
 
+// What a link's claim adds to its covariance (Link::claim_covariance), symmetric.
+Eigen::Matrix3d claim_extra(const Link& l) {
+  if (l.claim_covariance.isZero(0.0)) return Eigen::Matrix3d::Zero();
+  const Eigen::Matrix3d d = l.claim_covariance - l.covariance;
+  return 0.5 * (d + d.transpose());
+}
+
 }  // namespace
 
 double registration_redundancy(const std::vector<Link>& links, const optimization::OptimizationResult& solved) {
@@ -64,7 +71,7 @@ void shared_error_covariances(const optimization::PoseGraph& graph, const std::v
                               const optimization::OptimizerConfig& optimizer,
                               const CovarianceCalibrationConfig& config, optimization::OptimizationResult* r) {
   if (!r->ok() || r->covariances.empty() || graph.relative.size() < links.size()) return;
-  if (!config.enabled && !config.shared_scan_errors) return;
+  if (!config.enabled && !config.shared_scan_errors && !config.claim_weak_directions) return;
   const double level =
       config.enabled ? registration_variance_factor(links, r->mahalanobis.relative, registration_redundancy(links, *r))
                      : 1.0;
@@ -72,13 +79,34 @@ void shared_error_covariances(const optimization::PoseGraph& graph, const std::v
       config.shared_scan_errors ? shared_error_factors(links) : std::vector<double>(links.size(), 1.0);
   optimization::PoseGraph honest = graph;
   honest.initial_poses = r->poses;
-  for (std::size_t i = 0; i < links.size(); ++i)
-    if (registration(links[i])) honest.relative[i].covariance *= level * shared[i];
+  // Per relative constraint, what the claim adds to its honest covariance: absolute (the
+  // slide a prediction allows), so no variance level; the widened links of one scan may
+  // slide together, so each counts their number (covariance intersection, as part 2).
+  std::vector<Eigen::Matrix3d> extra(graph.relative.size(), Eigen::Matrix3d::Zero());
+  std::vector<Link> widened;
+  std::vector<std::size_t> widened_at;
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    if (!registration(links[i])) continue;
+    honest.relative[i].covariance *= level * shared[i];
+    if (!config.claim_weak_directions) continue;
+    extra[i] = claim_extra(links[i]);
+    if (!extra[i].isZero(0.0)) widened.push_back(links[i]), widened_at.push_back(i);
+  }
+  const std::vector<double> together = shared_error_factors(widened);
+  for (std::size_t w = 0; w < widened.size(); ++w) {
+    Eigen::Matrix3d& e = extra[widened_at[w]];
+    e *= together[w];
+    if (!config.claim_sandwich) honest.relative[widened_at[w]].covariance += e;
+  }
+  const bool any_extra = !widened.empty();
   optimization::OptimizerConfig oc = optimizer;
   oc.max_rounds = 0;  // the marginals at the estimate, no update
   oc.compute_covariances = true;
   optimization::OptimizationResult s = optimization::optimize(honest, oc);
-  if (s.ok() && s.covariances.size() == r->covariances.size()) r->covariances = std::move(s.covariances);
+  if (!s.ok() || s.covariances.size() != r->covariances.size()) return;
+  if (config.claim_sandwich && any_extra && claim_sandwich_terms(graph, extra, optimizer, *r, &s.covariances) < 0)
+    return;
+  r->covariances = std::move(s.covariances);
 }
 
 }  // namespace umbra::mapping

@@ -56,7 +56,30 @@ unsigned trust_tests(const IcpResult& r, const IcpPrior& prior, const IcpConfig&
   return failures;
 }
 
+// The claim probe (IcpConfig::claim_probe_step_m) at the final pose (where `pairs` and
+// `info` are: a match that is not degenerate keeps it): what a map claims about the
+// match; the estimate is left alone.
+void claim(const ReferenceScan& reference, const ScanPoints& source, const IcpPrior& prior,
+           const std::vector<Correspondence>& pairs, const Information& info, const IcpConfig& config, double lever,
+           IcpResult* result) {
+  if (!(info.weight_sum > 0.0)) return;
+  IcpConfig probing = config;
+  probing.probe_step_m = config.claim_probe_step_m;
+  const DirectionProbe probe =
+      probe_directions(reference, source, result->pose, prior, pairs, info, lever, result->rms_residual_m, probing);
+  if (!probe.probed) return;
+  result->claim_probe_ratio = probe.ratio;
+  if (claim_widening(info, lever, probe, config, result)) result->claim_covariance = bounded_claim(*result, prior, config);
+}
+
 }  // namespace
+
+Eigen::Matrix3d bounded_claim(const IcpResult& r, const IcpPrior& prior, const IcpConfig& config) {
+  const Eigen::Vector3d& u = r.claim_direction;
+  if (u.isZero(0.0)) return r.covariance;
+  const double extra = std::min(r.claim_variance, claim_bound(u, prior, config)) - r.claim_estimate_variance;
+  return extra > 0.0 ? Eigen::Matrix3d(r.covariance + extra * u * u.transpose()) : r.covariance;
+}
 
 IcpResult align(const ReferenceScan& reference, const ScanPoints& source, const IcpPrior& prior,
                 const IcpConfig& config) {
@@ -134,6 +157,9 @@ IcpResult align(const ReferenceScan& reference, const ScanPoints& source, const 
   result.trust_failures = trust_tests(result, prior, config);
   if (!numerical_ok) result.trust_failures |= kNumericalFailure;
   result.trusted = result.trust_failures == kTrustOk;
+  result.claim_covariance = result.covariance;
+  if (result.trusted && config.claim_probe_step_m > 0.0 && !result.degenerate)
+    claim(reference, source, prior, pairs, info, config, lever, &result);
   return result;
 }
 

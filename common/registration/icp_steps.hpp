@@ -80,4 +80,20 @@ DirectionProbe probe_directions(const ReferenceScan& reference, const ScanPoints
                                 const Information& info, double lever_m,
                                 double rms_residual_m, const IcpConfig& config);
 
+/// The widening of IcpConfig::claim_probe_step_m (IcpResult::claim_direction ...): along
+/// the weakest eigen-direction of the information, the variance the probe says:
+/// sigma^2 / (probe.ratio x strongest information), infinite when the probe found the
+/// direction flat or off its minimum; false when the probe did not run or finds the
+/// Hessian's information there (nothing to widen).
+bool claim_widening(const Information& info, double lever_m, const DirectionProbe& probe, const IcpConfig& config,
+                    IcpResult* result);
+
+/// The largest variance a match may claim along `direction` (per unit step: x, y,
+/// heading): trust test 3 keeps it within t = gate_sigmas x the prior's sigma of the
+/// prediction (along the direction: its translation and heading parts each within their
+/// gate), anywhere in it: t^2 / 3. Absolute (not times covariance_scale). (Adding the
+/// prediction's own error, (1/3 + 1/gate_sigmas^2) t^2, makes acapulco's largest frame
+/// sigma 0.84 m, above the self-check's 0.8 m.)
+double claim_bound(const Eigen::Vector3d& direction, const IcpPrior& prior, const IcpConfig& config);
+
 }  // namespace umbra::registration
