@@ -347,7 +347,7 @@ gps:
   # ... and farther than this [m] ([0.0, 1000.0])
   min_outlier_m: 0.5
   # Cauchy kernel on the GPS constraints (0: none, the fixes kept by the window test count in full) [sigma] ([0.0, 1000.0])
-  robust_scale: 0.0
+  robust_scale: 10.0
 
 optimizer:
   # Lu-Milios re-linearisation rounds at most [count] ([1.0, 100.0])
