@@ -82,10 +82,11 @@ void FrontEnd::pairwise_covariance(int j, int k, const registration::IcpPrior& m
   at.guess = link.measurement;
   at.sigma_translation_m = config_.fallback_refine_sigma_translation_m;
   at.sigma_rotation_rad = deg_to_rad(config_.fallback_refine_sigma_rotation_deg);
-  const registration::IcpResult r = registration::align(network->reference(j), network->frame(k).scan, at, icp_);
+  registration::IcpResult r = registration::align(network->reference(j), network->frame(k).scan, at, icp_);
   if (!r.trusted) return;
   link.covariance = covariance_scale_ * r.covariance;
-  link.claim_covariance = covariance_scale_ * r.covariance + (registration::bounded_claim(r, made_with, icp_) - r.covariance);
+  r.claim_covariance = registration::bounded_claim(r, made_with, icp_);
+  link.claim_covariance = claim(r, covariance_scale_);
 }
 
 void FrontEnd::observe_spread(const Pose2& odometry, const Pose2& registered, const filter::IncrementSigma& sigma) {

@@ -69,7 +69,7 @@ void claim(const ReferenceScan& reference, const ScanPoints& source, const IcpPr
       probe_directions(reference, source, result->pose, prior, pairs, info, lever, result->rms_residual_m, probing);
   if (!probe.probed) return;
   result->claim_probe_ratio = probe.ratio;
-  if (claim_widening(info, lever, probe, config, result)) result->claim_covariance = bounded_claim(*result, prior, config);
+  if (claim_widening(info, probe, config, result)) result->claim_covariance = bounded_claim(*result, prior, config);
 }
 
 }  // namespace

@@ -46,6 +46,14 @@ struct Information {
 Information accumulate(const ReferenceScan& reference, const ScanPoints& source,
                        const std::vector<Correspondence>& pairs, const Pose2& pose, IcpMetric metric);
 
+/// Scales heading by the lever arm (at least 1 mm) so translation and rotation
+/// information compare: (x, y, heading) = S z with z = (x, y, lever heading).
+Eigen::Matrix3d lever_scaling(double lever_m);
+
+/// sigma^2 of the residuals: their weighted squares over the degrees of freedom left
+/// (pairs counted x residual dimensions - 3); 1 when none are left.
+double residual_variance(const Information& info);
+
 /// Solves H delta = -g in the eigenbasis of H, leaving out directions whose
 /// information is below degeneracy_ratio of the largest (after scaling heading by
 /// `lever_m` so units compare). Returns false when H is not usable at all.
@@ -73,6 +81,10 @@ struct DirectionProbe {
   /// it could not follow (the few points that constrain it were rejected as outliers).
   bool off_minimum = false;
   double strongest_eigenvalue = 0.0;
+  /// The eigen-pair the probe moved along: the weakest eigenvalue of the scaled
+  /// information (at least 0) and its direction per unit step in (x, y, heading).
+  double weakest_eigenvalue = 0.0;
+  Eigen::Vector3d weakest_direction = Eigen::Vector3d::Zero();
 };
 /// `pairs`: the correspondences at `pose` (find_correspondences), the cost's centre.
 DirectionProbe probe_directions(const ReferenceScan& reference, const ScanPoints& source, const Pose2& pose,
@@ -81,11 +93,11 @@ DirectionProbe probe_directions(const ReferenceScan& reference, const ScanPoints
                                 double rms_residual_m, const IcpConfig& config);
 
 /// The widening of IcpConfig::claim_probe_step_m (IcpResult::claim_direction ...): along
-/// the weakest eigen-direction of the information, the variance the probe says:
+/// the weakest eigen-direction of the information (the probe's), the variance the probe says:
 /// sigma^2 / (probe.ratio x strongest information), infinite when the probe found the
 /// direction flat or off its minimum; false when the probe did not run or finds the
 /// Hessian's information there (nothing to widen).
-bool claim_widening(const Information& info, double lever_m, const DirectionProbe& probe, const IcpConfig& config,
+bool claim_widening(const Information& info, const DirectionProbe& probe, const IcpConfig& config,
                     IcpResult* result);
 
 /// The largest variance a match may claim along `direction` (per unit step: x, y,

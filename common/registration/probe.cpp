@@ -26,11 +26,12 @@ DirectionProbe probe_directions(const ReferenceScan& reference, const ScanPoints
                                 double rms_residual_m, const IcpConfig& config) {
   DirectionProbe out;
   if (config.probe_step_m <= 0.0 || info.weight_sum <= 0.0) return out;
-  const double lever = std::max(lever_m, 1e-3);
-  const Eigen::Matrix3d S = Eigen::Vector3d(1.0, 1.0, 1.0 / lever).asDiagonal();
+  const Eigen::Matrix3d S = lever_scaling(lever_m);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(S * info.H * S);
   if (eig.info() != Eigen::Success) return out;
   out.strongest_eigenvalue = eig.eigenvalues()(2);
+  out.weakest_eigenvalue = std::max(0.0, eig.eigenvalues()(0));
+  out.weakest_direction = S * eig.eigenvectors().col(0);
   const double truncation = std::max(3.0 * rms_residual_m, 0.05);
   const double c0 = truncated_cost(pairs, source.size(), truncation);
   std::vector<Correspondence> moved_pairs;  // correspondences afresh at each moved pose
@@ -60,22 +61,16 @@ DirectionProbe probe_directions(const ReferenceScan& reference, const ScanPoints
   return out;
 }
 
-bool claim_widening(const Information& info, double lever_m, const DirectionProbe& probe, const IcpConfig& config,
+bool claim_widening(const Information& info, const DirectionProbe& probe, const IcpConfig& config,
                     IcpResult* result) {
   if (!probe.probed) return false;
-  const double lever = std::max(lever_m, 1e-3);
-  // Scaled space z = (x, y, lever * heading): (x, y, heading) = S z.
-  const Eigen::Matrix3d S = Eigen::Vector3d(1.0, 1.0, 1.0 / lever).asDiagonal();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(S * info.H * S);
-  if (eig.info() != Eigen::Success) return false;
-  const double weakest = std::max(0.0, eig.eigenvalues()(0));
-  const double dof = info.lambda_sum * info.residual_dims - 3.0;
-  const double sigma2 = dof > 0.0 ? info.weighted_sq_sum / dof : 1.0;  // as estimate_covariance
+  const double weakest = probe.weakest_eigenvalue;
+  const double sigma2 = residual_variance(info);  // as estimate_covariance
   const double cap = probe.off_minimum || !(probe.ratio > 0.0)
                          ? 0.0
                          : probe.ratio * probe.strongest_eigenvalue;
   if (!(cap < weakest) || !(weakest > 0.0)) return false;
-  result->claim_direction = S * eig.eigenvectors().col(0);
+  result->claim_direction = probe.weakest_direction;
   result->claim_variance = cap > 0.0 ? sigma2 / cap : std::numeric_limits<double>::infinity();
   result->claim_estimate_variance = config.covariance_scale * sigma2 / weakest;
   return true;

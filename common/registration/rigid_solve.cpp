@@ -70,16 +70,18 @@ Information accumulate(const ReferenceScan& reference, const ScanPoints& source,
   return info;
 }
 
-namespace {
-// Scales heading by the lever arm so translation and rotation information compare.
-Eigen::Matrix3d scaling(double lever_m) {
+Eigen::Matrix3d lever_scaling(double lever_m) {
   return Eigen::Vector3d(1.0, 1.0, 1.0 / std::max(lever_m, 1e-3)).asDiagonal();
 }
-}  // namespace
+
+double residual_variance(const Information& info) {
+  const double dof = info.lambda_sum * info.residual_dims - 3.0;
+  return dof > 0.0 ? info.weighted_sq_sum / dof : 1.0;
+}
 
 bool solve_constrained_step(const Information& info, double lever_m, double degeneracy_ratio,
                             Eigen::Vector3d* delta) {
-  const Eigen::Matrix3d S = scaling(lever_m);
+  const Eigen::Matrix3d S = lever_scaling(lever_m);
   const Eigen::Matrix3d Hs = S * info.H * S;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(Hs);
   if (eig.info() != Eigen::Success) return false;
@@ -99,9 +101,8 @@ bool solve_constrained_step(const Information& info, double lever_m, double dege
 CovarianceResult estimate_covariance(const Information& info, double lever_m, const IcpConfig& config,
                                      double weakest_cap) {
   CovarianceResult out;
-  const double dof = info.lambda_sum * info.residual_dims - 3.0;
-  const double sigma2 = dof > 0.0 ? info.weighted_sq_sum / dof : 1.0;
-  const Eigen::Matrix3d S = scaling(lever_m);
+  const double sigma2 = residual_variance(info);
+  const Eigen::Matrix3d S = lever_scaling(lever_m);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(S * info.H * S);
   Eigen::Vector3d lambda = eig.eigenvalues().cwiseMax(0.0);
   lambda(0) = std::min(lambda(0), std::max(0.0, weakest_cap));
