@@ -25,4 +25,15 @@ struct BlockFactor {
 /// chordal (a Cholesky factor's pattern) with nonsingular diagonal blocks.
 std::vector<Eigen::Matrix3d> takahashi_diagonal_blocks(const BlockFactor& factor);
 
+/// Diagonal blocks of A^-1 B A^-1 (A = L L^T, `factor`; B symmetric on L's pattern) without
+/// a solve per column of B: d(A^-1) = -A^-1 dA A^-1, so they are minus the derivative of
+/// the diagonal blocks of (A + t B)^-1 at t = 0, exact (forward-mode differentiation, no
+/// step): the factorisation differentiated block column by block column (right-looking,
+/// A_JJ = L_JJ L_JJ^T, L_IJ = A_IJ L_JJ^-T, then A_IK -= L_IJ L_KJ^T) gives dL on L's
+/// pattern, then the Takahashi recurrence above and its derivative run together. `b`
+/// holds B in the factor's order and pattern: `diagonal` the full symmetric B_JJ, `rows`
+/// those of L's column J, `blocks` B_IJ (zero where B has none); it is overwritten.
+/// Costs about three Takahashi recurrences, whatever the rank of B.
+std::vector<Eigen::Matrix3d> takahashi_sandwich_diagonal_blocks(const BlockFactor& factor, BlockFactor* b);
+
 }  // namespace umbra::optimization

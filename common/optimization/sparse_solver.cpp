@@ -385,6 +385,73 @@ FactorReport SparseCholesky::inverse_diagonal_blocks(std::vector<Eigen::Matrix3d
   return {};
 }
 
+namespace {
+
+/// `b` in the factor's (elimination) order and pattern, as takahashi_sandwich_diagonal_blocks
+/// takes it; false when an entry of `b` is outside L's pattern.
+bool permuted_like(const SymmetricBlockMatrix& b, const BlockFactor& l, const int* perm, BlockFactor* out) {
+  const int nb = b.num_blocks();
+  std::vector<int> position(static_cast<std::size_t>(nb));
+  for (int k = 0; k < nb; ++k) position[static_cast<std::size_t>(perm ? perm[kB * k] / kB : k)] = k;
+  out->columns.resize(l.columns.size());
+  for (std::size_t j = 0; j < l.columns.size(); ++j) {
+    out->columns[j].diagonal.setZero();
+    out->columns[j].rows = l.columns[j].rows;
+    out->columns[j].blocks.assign(l.columns[j].rows.size(), Eigen::Matrix3d::Zero());
+  }
+  const std::vector<int>& starts = b.column_starts();
+  for (int col = 0; col < b.dimension(); ++col) {
+    const int pc = position[static_cast<std::size_t>(col / kB)], cc = col % kB;
+    for (int q = starts[static_cast<std::size_t>(col)]; q < starts[static_cast<std::size_t>(col) + 1]; ++q) {
+      const int row = b.row_indices()[static_cast<std::size_t>(q)];
+      const double v = b.values()[static_cast<std::size_t>(q)];
+      const int pr = position[static_cast<std::size_t>(row / kB)], rr = row % kB;
+      if (pr == pc) {  // the upper triangle of a diagonal block: both halves
+        out->columns[static_cast<std::size_t>(pc)].diagonal(rr, cc) = v;
+        out->columns[static_cast<std::size_t>(pc)].diagonal(cc, rr) = v;
+        continue;
+      }
+      const int lo = std::min(pr, pc), hi = std::max(pr, pc);
+      BlockFactor::Column& column = out->columns[static_cast<std::size_t>(lo)];
+      const auto it = std::lower_bound(column.rows.begin(), column.rows.end(), hi);
+      if (it == column.rows.end() || *it != hi) return false;
+      Eigen::Matrix3d& block = column.blocks[static_cast<std::size_t>(it - column.rows.begin())];
+      if (pr > pc)
+        block(rr, cc) = v;  // block (pr, pc) is B_{row block, col block}
+      else
+        block(cc, rr) = v;  // block (pc, pr) is its transpose
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+FactorReport SparseCholesky::sandwich_diagonal_blocks(const SymmetricBlockMatrix& b,
+                                                      std::vector<Eigen::Matrix3d>* blocks) const {
+  const Impl& s = *impl_;
+  if (!s.factorized) return {FactorStatus::kFailed, "sandwich_diagonal_blocks() without a valid factorisation", -1};
+  if (!s.stats.block_aligned) return {FactorStatus::kFailed, "sandwich_diagonal_blocks() needs a block-aligned ordering", -1};
+  if (static_cast<std::size_t>(b.dimension()) != s.factor->n)
+    return {FactorStatus::kFailed, "sandwich_diagonal_blocks(): B has the wrong size", -1};
+  FactorPtr copy(cholmod_copy_factor(s.factor.get(), s.c()), {s.c()});
+  if (!copy) return failure("copy_factor", s.c()->status);
+  if (!cholmod_change_factor(CHOLMOD_REAL, 1, 0, 1, 1, copy.get(), s.c()))
+    return failure("change_factor", s.c()->status);
+  const BlockFactor l = extract_blocks(copy.get());
+  const int* perm = static_cast<const int*>(copy->Perm);
+  BlockFactor d;
+  if (!permuted_like(b, l, perm, &d))
+    return {FactorStatus::kFailed, "sandwich_diagonal_blocks(): B has entries outside the factor's pattern", -1};
+  const std::vector<Eigen::Matrix3d> permuted = takahashi_sandwich_diagonal_blocks(l, &d);
+  if (permuted.size() != l.columns.size())
+    return {FactorStatus::kFailed, "sandwich_diagonal_blocks(): the factor's pattern is not chordal", -1};
+  blocks->assign(permuted.size(), Eigen::Matrix3d::Zero());
+  for (std::size_t k = 0; k < permuted.size(); ++k)
+    (*blocks)[static_cast<std::size_t>(perm ? perm[kB * k] / kB : static_cast<int>(k))] = permuted[k];
+  return {};
+}
+
 FactorReport SparseCholesky::Impl::solve_blocks(cholmod_factor* l, std::vector<Eigen::Matrix3d>* blocks) const {
   const auto n = l->n;
   const int dim = static_cast<int>(n);

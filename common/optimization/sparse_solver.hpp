@@ -93,6 +93,13 @@ class SparseCholesky {
   FactorReport inverse_diagonal_blocks(std::vector<Eigen::Matrix3d>* blocks,
                                        MarginalMethod method = MarginalMethod::kTakahashi) const;
 
+  /// The 3x3 diagonal blocks of A^-1 B A^-1 with the current factor, for a symmetric `b`
+  /// whose pattern lies in A's (the same block numbering): the derivative of the Takahashi
+  /// recurrence (takahashi_sandwich_diagonal_blocks), as fast whatever B's rank. Needs a
+  /// block-aligned ordering (stats().block_aligned): kFailed otherwise, and when B has an
+  /// entry outside the factor's pattern.
+  FactorReport sandwich_diagonal_blocks(const SymmetricBlockMatrix& b, std::vector<Eigen::Matrix3d>* blocks) const;
+
   SolverStats stats() const;
 
  private:

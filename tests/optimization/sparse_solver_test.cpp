@@ -134,6 +134,87 @@ TEST(SparseCholesky, InverseDiagonalBlocksMatchDenseInverse) {
   }
 }
 
+// The diagonal blocks of A^-1 B A^-1 (the map's sandwich covariance) by the derivative of
+// the Takahashi recurrence, against the dense product; B of low rank on part of A's
+// pattern (as the claims' B is) and B indefinite on all of it.
+TEST(SparseCholesky, SandwichDiagonalBlocksMatchTheDenseProduct) {
+  const int blocks = 30;
+  for (CholeskyMethod method : {CholeskyMethod::kSimplicial, CholeskyMethod::kSupernodal}) {
+    for (CholeskyOrdering ordering : {CholeskyOrdering::kAmd, CholeskyOrdering::kMetis, CholeskyOrdering::kNesdis}) {
+      std::mt19937 rng(11);
+      std::normal_distribution<double> unit(0.0, 1.0);
+      const auto pairs = ring_with_chords(blocks);
+      const RandomSystem a = random_system(blocks, pairs, &rng);
+      SparseCholesky solver(SolverOptions{method, ordering});
+      ASSERT_TRUE(solver.analyze(a.sparse).ok());
+      ASSERT_TRUE(solver.stats().block_aligned);
+      ASSERT_TRUE(solver.factorize(a.sparse).ok());
+      const Eigen::MatrixXd a_inv = a.dense.ldlt().solve(Eigen::MatrixXd::Identity(3 * blocks, 3 * blocks));
+      // Low rank: g g^T for a few pairs of the pattern (a direction on each end of a link).
+      SymmetricBlockMatrix low(blocks, pairs);
+      Eigen::MatrixXd low_dense = Eigen::MatrixXd::Zero(3 * blocks, 3 * blocks);
+      for (std::size_t p = 0; p < pairs.size(); p += 4) {
+        const auto [i, j] = pairs[p];
+        Eigen::VectorXd g = Eigen::VectorXd::Zero(3 * blocks);
+        const Eigen::Vector3d gi(unit(rng), unit(rng), unit(rng)), gj(unit(rng), unit(rng), unit(rng));
+        g.segment<3>(3 * i) = gi, g.segment<3>(3 * j) = gj;
+        low_dense += g * g.transpose();
+        low.add_diagonal(i, gi * gi.transpose());
+        low.add_diagonal(j, gj * gj.transpose());
+        low.add_off_diagonal(low.find_slot(i, j), i, gi * gj.transpose());
+      }
+      // Indefinite: random symmetric blocks everywhere on the pattern.
+      SymmetricBlockMatrix mixed(blocks, pairs);
+      Eigen::MatrixXd mixed_dense = Eigen::MatrixXd::Zero(3 * blocks, 3 * blocks);
+      for (int i = 0; i < blocks; ++i) {
+        Eigen::Matrix3d m;
+        for (int k = 0; k < 9; ++k) m(k / 3, k % 3) = unit(rng);
+        m = 0.5 * (m + m.transpose()).eval();
+        mixed.add_diagonal(i, m);
+        mixed_dense.block<3, 3>(3 * i, 3 * i) += m;
+      }
+      for (const auto& [i, j] : pairs) {
+        if (i == 2 && j == 3) continue;  // the duplicate: one block
+        Eigen::Matrix3d m;
+        for (int k = 0; k < 9; ++k) m(k / 3, k % 3) = unit(rng);
+        mixed.add_off_diagonal(mixed.find_slot(i, j), i, m);
+        mixed_dense.block<3, 3>(3 * i, 3 * j) += m;
+        mixed_dense.block<3, 3>(3 * j, 3 * i) += m.transpose();
+      }
+      for (const auto* b : {&low, &mixed}) {
+        const Eigen::MatrixXd reference = a_inv * (b == &low ? low_dense : mixed_dense) * a_inv;
+        std::vector<Eigen::Matrix3d> out;
+        ASSERT_TRUE(solver.sandwich_diagonal_blocks(*b, &out).ok());
+        ASSERT_EQ(out.size(), static_cast<std::size_t>(blocks));
+        const double scale = reference.cwiseAbs().maxCoeff();
+        ASSERT_GT(scale, 1e-6);
+        for (int k = 0; k < blocks; ++k)
+          EXPECT_LT((out[static_cast<std::size_t>(k)] - reference.block<3, 3>(3 * k, 3 * k)).cwiseAbs().maxCoeff(),
+                    1e-12 * scale)
+              << "block " << k << " " << to_string(method) << " " << to_string(ordering);
+      }
+    }
+  }
+}
+
+TEST(SparseCholesky, SandwichRejectsAMatrixOutsideTheFactorsPatternOrSize) {
+  std::mt19937 rng(3);
+  const std::vector<std::pair<int, int>> chain{{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 5}};
+  const RandomSystem a = random_system(6, chain, &rng);
+  SparseCholesky solver(SolverOptions{CholeskyMethod::kSimplicial, CholeskyOrdering::kAmd});
+  std::vector<Eigen::Matrix3d> out;
+  EXPECT_FALSE(solver.sandwich_diagonal_blocks(a.sparse, &out).ok());  // no factor yet
+  ASSERT_TRUE(solver.analyze(a.sparse).ok());
+  ASSERT_TRUE(solver.factorize(a.sparse).ok());
+  SymmetricBlockMatrix far(6, {{0, 5}});  // a chain's factor has no fill between its ends
+  far.add_off_diagonal(far.find_slot(0, 5), 0, Eigen::Matrix3d::Identity());
+  EXPECT_FALSE(solver.sandwich_diagonal_blocks(far, &out).ok());
+  EXPECT_FALSE(solver.sandwich_diagonal_blocks(SymmetricBlockMatrix(5, {}), &out).ok());
+  EXPECT_TRUE(solver.sandwich_diagonal_blocks(SymmetricBlockMatrix(6, {}), &out).ok());  // B = 0
+  ASSERT_EQ(out.size(), 6u);
+  for (const auto& m : out) EXPECT_TRUE(m.isZero(0.0));
+}
+
 TEST(Takahashi, DiagonalBlocksOfAHandBuiltFactorMatchTheDenseInverse) {
   // A full (hence chordal) lower block-triangular factor of 6 blocks, and an arrow one.
   std::mt19937 rng(5);
