@@ -87,18 +87,30 @@ void shared_error_covariances(const optimization::PoseGraph& graph, const std::v
                               const optimization::OptimizerConfig& optimizer,
                               const CovarianceCalibrationConfig& config, optimization::OptimizationResult* r);
 
+/// How claim_sandwich_terms computes the diagonal blocks of A^-1 B A^-1.
+enum class SandwichMethod {
+  /// The derivative of the Takahashi recurrence (SparseCholesky::sandwich_diagonal_blocks):
+  /// B assembled, no solve per direction; falls back to kSolves when the factor's ordering
+  /// is not block-aligned. The default.
+  kTakahashi,
+  /// One solve x = A^-1 J_i^T W_i d per direction d, x_k x_k^T added to every node (the
+  /// reference: O(directions x nodes)).
+  kSolves,
+};
+
 /// Part 3, the sandwich. The estimate's error is A^-1 J^T W e for errors e of the
 /// constraints (A = J^T W J, the final solve's normal matrix at `r.poses`, W its weights);
 /// with e of covariance R0 + D (R0 per constraint, D[i] added to relative constraint i)
 /// its covariance is A^-1 J^T W R0 W J A^-1 + sum_i A^-1 J_i^T W_i D[i] W_i J_i A^-1. The
 /// first part is taken as (J^T R0^-1 J)^-1 (the same when R0 is W^-1 times one factor);
-/// this adds the second to `*covariances` (per node of `graph`, as r.covariances): each
-/// D[i] = sum d d^T by its eigenvectors, one solve with A's Cholesky factor per d (none
-/// where D[i] is zero). Returns the solves, -1 when A's factorisation fails (then
-/// `*covariances` is left alone).
+/// this adds the diagonal blocks of the second, A^-1 B A^-1 with B = sum_i J_i^T W_i D[i]
+/// W_i J_i, to `*covariances` (per node of `graph`, as r.covariances), each D[i] taken as
+/// sum d d^T over its eigenvectors d (none where D[i] is zero). Returns the directions d,
+/// -1 when A's factorisation or the computation fails (then `*covariances` is left alone).
 int claim_sandwich_terms(const optimization::PoseGraph& graph, const std::vector<Eigen::Matrix3d>& extra,
                          const optimization::OptimizerConfig& optimizer, const optimization::OptimizationResult& r,
-                         std::vector<Eigen::Matrix3d>* covariances);
+                         std::vector<Eigen::Matrix3d>* covariances,
+                         SandwichMethod method = SandwichMethod::kTakahashi);
 
 /// Per link, the factor its covariance takes in the final solve: the number of
 /// registration links of the same scan (the later frame: max(from, to)) against earlier

@@ -25,11 +25,76 @@ std::vector<Eigen::Vector3d> square_root_terms(const Eigen::Matrix3d& d, double 
   return out;
 }
 
+// One direction d of a widened constraint between blocks `from` and `to` (-1: fixed): the
+// gradient's parts J^T W d there.
+struct Direction {
+  int from = -1, to = -1;
+  Eigen::Vector3d g_from = Eigen::Vector3d::Zero(), g_to = Eigen::Vector3d::Zero();
+};
+
+// Every widened direction of `extra`; false when a constraint's covariance does not factorise.
+bool directions_of(const optimization::PoseGraph& graph, const std::vector<Eigen::Matrix3d>& extra,
+                   const std::vector<int>& block_of_node, const std::vector<Pose2>& poses, std::vector<Direction>* out) {
+  for (std::size_t i = 0; i < extra.size() && i < graph.relative.size(); ++i) {
+    if (extra[i].isZero(0.0)) continue;
+    const optimization::RelativePoseConstraint& c = graph.relative[i];
+    const int bi = block_of_node[static_cast<std::size_t>(c.from)], bj = block_of_node[static_cast<std::size_t>(c.to)];
+    if (bi < 0 && bj < 0) continue;
+    const optimization::RelativeLinearization lin =
+        optimization::linearize(c, poses[static_cast<std::size_t>(c.from)], poses[static_cast<std::size_t>(c.to)]);
+    const Eigen::LDLT<Eigen::Matrix3d> w(c.covariance);  // W_i = C_i^-1: solved, not inverted
+    if (w.info() != Eigen::Success) return false;
+    for (const Eigen::Vector3d& d : square_root_terms(extra[i])) {
+      const Eigen::Vector3d wd = w.solve(d);  // the residual moves by -d: the gradient by J^T W d
+      Direction g;
+      if (bi >= 0) g.from = bi, g.g_from = lin.jacobian_from.transpose() * wd;
+      if (bj >= 0) g.to = bj, g.g_to = lin.jacobian_to.transpose() * wd;
+      out->push_back(g);
+    }
+  }
+  return true;
+}
+
+// The reference: x = A^-1 g per direction, x_k x_k^T into every block.
+bool by_solves(const optimization::SparseCholesky& cholesky, int blocks, const std::vector<Direction>& directions,
+               std::vector<Eigen::Matrix3d>* added) {
+  Eigen::VectorXd b(3 * blocks), x;
+  for (const Direction& g : directions) {
+    b.setZero();
+    if (g.from >= 0) b.segment<3>(3 * g.from) = g.g_from;
+    if (g.to >= 0) b.segment<3>(3 * g.to) = g.g_to;
+    if (!cholesky.solve(b, &x).ok()) return false;
+    for (int k = 0; k < blocks; ++k) {
+      const Eigen::Vector3d v = x.segment<3>(3 * k);
+      (*added)[static_cast<std::size_t>(k)] += v * v.transpose();
+    }
+  }
+  return true;
+}
+
+// B = sum g g^T on A's pattern, then the diagonal blocks of A^-1 B A^-1 from A's factor.
+optimization::FactorReport by_takahashi(const optimization::SparseCholesky& cholesky,
+                                        const optimization::SymmetricBlockMatrix& a,
+                                        const std::vector<Direction>& directions, std::vector<Eigen::Matrix3d>* added) {
+  optimization::SymmetricBlockMatrix b = a;
+  b.set_zero();
+  for (const Direction& g : directions) {
+    if (g.from >= 0) b.add_diagonal(g.from, g.g_from * g.g_from.transpose());
+    if (g.to >= 0) b.add_diagonal(g.to, g.g_to * g.g_to.transpose());
+    if (g.from >= 0 && g.to >= 0 && g.from != g.to) {
+      const int slot = b.find_slot(g.from, g.to);
+      if (slot < 0) return {optimization::FactorStatus::kFailed, "a widened link outside A's pattern", -1};
+      b.add_off_diagonal(slot, g.from, g.g_from * g.g_to.transpose());
+    }
+  }
+  return cholesky.sandwich_diagonal_blocks(b, added);
+}
+
 }  // namespace
 
 int claim_sandwich_terms(const optimization::PoseGraph& graph, const std::vector<Eigen::Matrix3d>& extra,
                          const optimization::OptimizerConfig& optimizer, const optimization::OptimizationResult& r,
-                         std::vector<Eigen::Matrix3d>* covariances) {
+                         std::vector<Eigen::Matrix3d>* covariances, SandwichMethod method) {
   const int n = graph.num_nodes();
   if (static_cast<int>(r.poses.size()) != n || static_cast<int>(covariances->size()) != n) return -1;
   std::vector<bool> fixed(static_cast<std::size_t>(n), false);
@@ -38,6 +103,9 @@ int claim_sandwich_terms(const optimization::PoseGraph& graph, const std::vector
   int blocks = 0;
   std::vector<int> block_of_node = optimization::number_free_nodes(fixed, &blocks);
   if (blocks == 0) return 0;
+  std::vector<Direction> directions;
+  if (!directions_of(graph, extra, block_of_node, r.poses, &directions)) return -1;
+  if (directions.empty()) return 0;
   optimization::NormalEquations equations(graph, block_of_node);
   equations.build(r.poses);  // A = J^T W J at the estimate (the final solve has no robust kernels)
   optimization::SolverOptions options;
@@ -45,35 +113,19 @@ int claim_sandwich_terms(const optimization::PoseGraph& graph, const std::vector
   options.ordering = optimizer.ordering;
   optimization::SparseCholesky cholesky(options);
   if (!cholesky.analyze(equations.matrix()).ok() || !cholesky.factorize(equations.matrix()).ok()) return -1;
-  std::vector<Eigen::Matrix3d> added(static_cast<std::size_t>(n), Eigen::Matrix3d::Zero());
-  Eigen::VectorXd b(3 * blocks), x;
-  int solves = 0;
-  for (std::size_t i = 0; i < extra.size() && i < graph.relative.size(); ++i) {
-    if (extra[i].isZero(0.0)) continue;
-    const optimization::RelativePoseConstraint& c = graph.relative[i];
-    const int bi = block_of_node[static_cast<std::size_t>(c.from)], bj = block_of_node[static_cast<std::size_t>(c.to)];
-    if (bi < 0 && bj < 0) continue;
-    const optimization::RelativeLinearization lin =
-        optimization::linearize(c, r.poses[static_cast<std::size_t>(c.from)], r.poses[static_cast<std::size_t>(c.to)]);
-    const Eigen::LDLT<Eigen::Matrix3d> w(c.covariance);  // W_i = C_i^-1: solved, not inverted
-    if (w.info() != Eigen::Success) return -1;
-    for (const Eigen::Vector3d& d : square_root_terms(extra[i])) {
-      const Eigen::Vector3d wd = w.solve(d);  // the residual moves by -d: the gradient by J^T W d
-      b.setZero();
-      if (bi >= 0) b.segment<3>(3 * bi) = lin.jacobian_from.transpose() * wd;
-      if (bj >= 0) b.segment<3>(3 * bj) = lin.jacobian_to.transpose() * wd;
-      if (!cholesky.solve(b, &x).ok()) return -1;
-      ++solves;
-      for (int k = 0; k < n; ++k) {
-        const int bk = block_of_node[static_cast<std::size_t>(k)];
-        if (bk < 0) continue;
-        const Eigen::Vector3d v = x.segment<3>(3 * bk);
-        added[static_cast<std::size_t>(k)] += v * v.transpose();
-      }
-    }
+  std::vector<Eigen::Matrix3d> added;
+  const bool takahashi = method == SandwichMethod::kTakahashi && cholesky.stats().block_aligned;
+  if (takahashi && !by_takahashi(cholesky, equations.matrix(), directions, &added).ok()) return -1;
+  if (!takahashi) {
+    added.assign(static_cast<std::size_t>(blocks), Eigen::Matrix3d::Zero());
+    if (!by_solves(cholesky, blocks, directions, &added)) return -1;
   }
-  for (int k = 0; k < n; ++k) (*covariances)[static_cast<std::size_t>(k)] += added[static_cast<std::size_t>(k)];
-  return solves;
+  if (static_cast<int>(added.size()) != blocks) return -1;
+  for (int k = 0; k < n; ++k) {
+    const int bk = block_of_node[static_cast<std::size_t>(k)];
+    if (bk >= 0) (*covariances)[static_cast<std::size_t>(k)] += added[static_cast<std::size_t>(bk)];
+  }
+  return static_cast<int>(directions.size());
 }
 
 }  // namespace umbra::mapping

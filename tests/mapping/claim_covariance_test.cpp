@@ -189,5 +189,56 @@ TEST(ClaimCovariance, SandwichTermsAreOneSolvePerClaimedDirection) {
     EXPECT_GE(covariances[k](0, 0), estimate.covariances[k](0, 0));
 }
 
+// The default path (the derivative of the Takahashi recurrence) against the reference
+// (one solve per direction) on networks with claims of rank 1 to 3: a corridor held by
+// priors, and a street of 40 frames with loop closures and dense pairs back to earlier
+// frames, gauge at node 0.
+TEST(ClaimCovariance, SandwichByTakahashiEqualsOneSolvePerDirection) {
+  std::mt19937 rng(29);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  auto claims = [&](std::size_t constraints) {
+    std::vector<Eigen::Matrix3d> extra(constraints, Eigen::Matrix3d::Zero());
+    for (std::size_t i = 0; i < constraints; i += 2) {
+      Eigen::Matrix<double, 3, 3> g;
+      for (int k = 0; k < 9; ++k) g(k / 3, k % 3) = 0.05 * unit(rng);
+      const int rank = 1 + static_cast<int>(i / 2) % 3;
+      extra[i] = g.leftCols(rank) * g.leftCols(rank).transpose();
+    }
+    return extra;
+  };
+  auto compare = [&](const optimization::PoseGraph& g, const char* what) {
+    const optimization::OptimizationResult estimate = optimization::optimize(g, with_covariances());
+    ASSERT_TRUE(estimate.ok()) << what;
+    const std::vector<Eigen::Matrix3d> extra = claims(g.relative.size());
+    std::vector<Eigen::Matrix3d> fast = estimate.covariances, slow = estimate.covariances;
+    const int directions = claim_sandwich_terms(g, extra, with_covariances(), estimate, &fast);
+    EXPECT_GT(directions, static_cast<int>(g.relative.size() / 2)) << what;
+    EXPECT_EQ(claim_sandwich_terms(g, extra, with_covariances(), estimate, &slow, SandwichMethod::kSolves), directions)
+        << what;
+    int widened = 0;
+    for (std::size_t k = 0; k < fast.size(); ++k) {
+      EXPECT_LE((fast[k] - slow[k]).norm(), 1e-10 * slow[k].norm()) << what << " node " << k;
+      widened += (slow[k] - estimate.covariances[k]).trace() > 1e-3 * estimate.covariances[k].trace();
+    }
+    EXPECT_GT(widened, static_cast<int>(fast.size()) / 2) << what;  // the claims matter
+  };
+  compare(corridor(30, 5).graph, "corridor");
+  std::vector<Pose2> truth;
+  for (int k = 0; k < 40; ++k) truth.emplace_back(static_cast<double>(k % 20), k < 20 ? 0.0 : 0.5, 0.0);
+  std::vector<Link> links;
+  const Eigen::Matrix3d reg = diagonal(0.02, 0.02, 0.002), odo = diagonal(0.05, 0.03, 0.004);
+  auto noisy = [&](int i, int j) {
+    return truth[static_cast<std::size_t>(i)].between(truth[static_cast<std::size_t>(j)]) *
+           Pose2(0.02 * unit(rng), 0.02 * unit(rng), 0.002 * unit(rng));
+  };
+  for (int k = 1; k < 40; ++k) {
+    links.push_back({k - 1, k, noisy(k - 1, k), reg, Kind::kSequential});
+    links.push_back({k - 1, k, noisy(k - 1, k), odo, Kind::kOdometry});
+  }
+  for (int k = 20; k < 40; k += 3) links.push_back({k - 20, k, noisy(k - 20, k), reg, Kind::kLoop});
+  for (int k = 22; k < 40; k += 5) links.push_back({k - 21, k, noisy(k - 21, k), reg, Kind::kDense});
+  compare(graph_of(truth, links), "street");
+}
+
 }  // namespace
 }  // namespace umbra::mapping
