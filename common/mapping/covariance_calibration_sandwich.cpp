@@ -73,7 +73,7 @@ bool by_solves(const optimization::SparseCholesky& cholesky, int blocks, const s
 }
 
 // B = sum g g^T on A's pattern, then the diagonal blocks of A^-1 B A^-1 from A's factor.
-optimization::FactorReport by_takahashi(const optimization::SparseCholesky& cholesky,
+optimization::FactorReport by_takahashi(optimization::SparseCholesky* cholesky,
                                         const optimization::SymmetricBlockMatrix& a,
                                         const std::vector<Direction>& directions, std::vector<Eigen::Matrix3d>* added) {
   optimization::SymmetricBlockMatrix b = a;
@@ -87,7 +87,7 @@ optimization::FactorReport by_takahashi(const optimization::SparseCholesky& chol
       b.add_off_diagonal(slot, g.from, g.g_from * g.g_to.transpose());
     }
   }
-  return cholesky.sandwich_diagonal_blocks(b, added);
+  return cholesky->sandwich_diagonal_blocks(b, added, /*keep_factor=*/false);
 }
 
 }  // namespace
@@ -115,7 +115,7 @@ int claim_sandwich_terms(const optimization::PoseGraph& graph, const std::vector
   if (!cholesky.analyze(equations.matrix()).ok() || !cholesky.factorize(equations.matrix()).ok()) return -1;
   std::vector<Eigen::Matrix3d> added;
   const bool takahashi = method == SandwichMethod::kTakahashi && cholesky.stats().block_aligned;
-  if (takahashi && !by_takahashi(cholesky, equations.matrix(), directions, &added).ok()) return -1;
+  if (takahashi && !by_takahashi(&cholesky, equations.matrix(), directions, &added).ok()) return -1;
   if (!takahashi) {
     added.assign(static_cast<std::size_t>(blocks), Eigen::Matrix3d::Zero());
     if (!by_solves(cholesky, blocks, directions, &added)) return -1;

@@ -427,19 +427,25 @@ bool permuted_like(const SymmetricBlockMatrix& b, const BlockFactor& l, const in
 
 }  // namespace
 
-FactorReport SparseCholesky::sandwich_diagonal_blocks(const SymmetricBlockMatrix& b,
-                                                      std::vector<Eigen::Matrix3d>* blocks) const {
-  const Impl& s = *impl_;
+FactorReport SparseCholesky::sandwich_diagonal_blocks(const SymmetricBlockMatrix& b, std::vector<Eigen::Matrix3d>* blocks,
+                                                      bool keep_factor) {
+  Impl& s = *impl_;
   if (!s.factorized) return {FactorStatus::kFailed, "sandwich_diagonal_blocks() without a valid factorisation", -1};
   if (!s.stats.block_aligned) return {FactorStatus::kFailed, "sandwich_diagonal_blocks() needs a block-aligned ordering", -1};
   if (static_cast<std::size_t>(b.dimension()) != s.factor->n)
     return {FactorStatus::kFailed, "sandwich_diagonal_blocks(): B has the wrong size", -1};
-  FactorPtr copy(cholmod_copy_factor(s.factor.get(), s.c()), {s.c()});
+  // The recurrence reads a simplicial L L^T: a converted copy, or the factor itself when
+  // it need not stay (its memory is then gone before the recurrence's own is allocated).
+  FactorPtr copy(keep_factor ? cholmod_copy_factor(s.factor.get(), s.c()) : s.factor.release(), {s.c()});
+  if (!keep_factor) s.factorized = false;
   if (!copy) return failure("copy_factor", s.c()->status);
   if (!cholmod_change_factor(CHOLMOD_REAL, 1, 0, 1, 1, copy.get(), s.c()))
     return failure("change_factor", s.c()->status);
   const BlockFactor l = extract_blocks(copy.get());
-  const int* perm = static_cast<const int*>(copy->Perm);
+  std::vector<int> order;  // the copy goes before the recurrence's own storage is allocated
+  if (copy->Perm) order.assign(static_cast<const int*>(copy->Perm), static_cast<const int*>(copy->Perm) + copy->n);
+  copy.reset();
+  const int* perm = order.empty() ? nullptr : order.data();
   BlockFactor d;
   if (!permuted_like(b, l, perm, &d))
     return {FactorStatus::kFailed, "sandwich_diagonal_blocks(): B has entries outside the factor's pattern", -1};

@@ -193,6 +193,16 @@ TEST(SparseCholesky, SandwichDiagonalBlocksMatchTheDenseProduct) {
                     1e-12 * scale)
               << "block " << k << " " << to_string(method) << " " << to_string(ordering);
       }
+      // The factor still solves after them; used up (keep_factor false), the same blocks and no more solves.
+      Eigen::VectorXd x;
+      EXPECT_TRUE(solver.solve(Eigen::VectorXd::Ones(3 * blocks), &x).ok());
+      std::vector<Eigen::Matrix3d> kept, used;
+      ASSERT_TRUE(solver.sandwich_diagonal_blocks(mixed, &kept).ok());
+      ASSERT_TRUE(solver.sandwich_diagonal_blocks(mixed, &used, /*keep_factor=*/false).ok());
+      ASSERT_EQ(used.size(), kept.size());
+      for (std::size_t k = 0; k < kept.size(); ++k) EXPECT_EQ(used[k], kept[k]) << "block " << k;
+      EXPECT_FALSE(solver.solve(Eigen::VectorXd::Ones(3 * blocks), &x).ok());
+      EXPECT_FALSE(solver.sandwich_diagonal_blocks(mixed, &used).ok());
     }
   }
 }
