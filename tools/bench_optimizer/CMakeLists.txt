@@ -1,1 +1,1 @@
-umbra_add_program(bench_optimizer SOURCES main.cpp DEPS umbra_optimization umbra_app)
+umbra_add_program(bench_optimizer SOURCES main.cpp DEPS umbra_optimization umbra_mapping umbra_app)

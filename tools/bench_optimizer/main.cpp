@@ -7,7 +7,8 @@
 //     constraints, and every few frames a loop closure to the frame at the same place one
 //     lap earlier: the network of a mapper that links each pass to the previous one.
 // --sizes N1,N2,... times each part (setup, analysis, linearisation, factorisation, solve,
-// covariances) for each size and prints one markdown table.
+// covariances) for each size and prints one markdown table; with --sandwich K a second
+// table times the claims' sandwich covariance (mapping::claim_sandwich_terms) both ways.
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -22,6 +23,7 @@
 
 #include "app/options.hpp"
 #include "app/run_main.hpp"
+#include "mapping/covariance_calibration.hpp"
 #include "optimization/lu_milios.hpp"
 
 namespace {
@@ -38,6 +40,7 @@ struct BenchConfig {
   int lap_nodes = 500;     ///< loop: frames per lap (one per metre)
   int closure_every = 10;  ///< loop: frames between loop closures
   bool reuse = false;      ///< time repeated calls of one PoseOptimizer (analysis reused)
+  int sandwich_every = 0;  ///< table mode: every K-th constraint claimed wider (0: no sandwich table)
   int constraints = 10000;
   int repeats = 5;
   int seed = 1;
@@ -205,7 +208,7 @@ BenchConfig parse(int argc, char** argv, bool* help) {
   BenchConfig b;
   std::string nodes, constraints, repeats, seed, outliers, cauchy, method = "simplicial", ordering = "auto",
                                                                    marginals = "takahashi";
-  std::string graph = "lawnmower", sizes, lap_nodes, closure_every;
+  std::string graph = "lawnmower", sizes, lap_nodes, closure_every, sandwich;
   bool no_covariances = false;
   umbra::app::Options o("bench_optimizer", "[OPTIONS]",
                         "Times the Lu-Milios pose optimisation (CHOLMOD) on a seeded synthetic drive and prints\n"
@@ -226,6 +229,10 @@ BenchConfig parse(int argc, char** argv, bool* help) {
           &sizes);
   o.value("lap-nodes", "N", "loop: poses per lap, one per metre (default 500)", &lap_nodes);
   o.value("closure-every", "K", "loop: poses between loop closures to the lap before (default 10)", &closure_every);
+  o.value("sandwich", "K",
+          "table mode: also time the claims' sandwich covariance, every K-th constraint claimed wider "
+          "(derivative of the Takahashi recurrence against one solve per direction)",
+          &sandwich);
   o.flag("reuse", "table mode: also time a second call of one PoseOptimizer (symbolic analysis reused)", &b.reuse);
   *help = !o.parse(argc, argv);
   if (!nodes.empty()) b.nodes = umbra::app::parse_int("nodes", nodes);
@@ -239,6 +246,8 @@ BenchConfig parse(int argc, char** argv, bool* help) {
   else if (graph != "lawnmower")
     throw umbra::app::UsageError("option --graph: expected lawnmower or loop, got '" + graph + "'");
   if (!lap_nodes.empty()) b.lap_nodes = umbra::app::parse_int("lap-nodes", lap_nodes);
+  if (!sandwich.empty()) b.sandwich_every = umbra::app::parse_int("sandwich", sandwich);
+  if (b.sandwich_every < 0) throw umbra::app::UsageError("--sandwich must be >= 0");
   if (!closure_every.empty()) b.closure_every = umbra::app::parse_int("closure-every", closure_every);
   for (std::size_t from = 0; from < sizes.size();) {
     const std::size_t comma = std::min(sizes.find(',', from), sizes.size());
@@ -325,11 +334,61 @@ void table(const BenchConfig& b) {
   for (int n : b.sizes) table_row(b, n);
 }
 
+// One row of the sandwich table: the final solve (outliers out, no kernels: as the
+// mapper's), every K-th relative constraint claimed wider by (5 cm)^2 along a seeded
+// random direction, mapping::claim_sandwich_terms by each method, CPU time of one call.
+void sandwich_row(BenchConfig b, int nodes) {
+  b.nodes = nodes;
+  if (b.graph == GraphKind::kLawnmower) b.constraints = b.odometry_span * nodes + nodes / 10;
+  std::vector<Pose2> truth;
+  std::vector<int> outliers;
+  const opt::PoseGraph graph = without_outliers(build_graph(b, &truth, &outliers), outliers);
+  opt::OptimizerConfig oc = b.optimizer;
+  oc.compute_covariances = true;
+  const opt::OptimizationResult r = opt::optimize(graph, oc);
+  if (!r.ok()) throw std::runtime_error(std::string("optimisation failed: ") + r.message);
+  std::mt19937 rng(static_cast<unsigned>(b.seed));
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::vector<Eigen::Matrix3d> extra(graph.relative.size(), Eigen::Matrix3d::Zero());
+  for (std::size_t i = 0; i < extra.size(); i += static_cast<std::size_t>(b.sandwich_every)) {
+    const Eigen::Vector3d u = Eigen::Vector3d(n(rng), n(rng), 0.1 * n(rng)).normalized();
+    extra[i] = 0.05 * 0.05 * u * u.transpose();
+  }
+  std::vector<Eigen::Matrix3d> fast = r.covariances, slow = r.covariances;
+  const double c0 = cpu_time_s();
+  const int directions = umbra::mapping::claim_sandwich_terms(graph, extra, oc, r, &fast);
+  const double c1 = cpu_time_s();
+  const int again = umbra::mapping::claim_sandwich_terms(graph, extra, oc, r, &slow, umbra::mapping::SandwichMethod::kSolves);
+  const double c2 = cpu_time_s();
+  if (directions < 0 || again != directions) throw std::runtime_error("the sandwich failed");
+  double worst = 0.0;
+  for (std::size_t k = 0; k < fast.size(); ++k)
+    if (slow[k].cwiseAbs().maxCoeff() > 0.0)
+      worst = std::max(worst, (fast[k] - slow[k]).cwiseAbs().maxCoeff() / slow[k].cwiseAbs().maxCoeff());
+  std::cout << "| " << nodes << " | " << directions << " | " << std::setprecision(3) << r.solver.factor_nonzeros / 1e6
+            << " | " << std::fixed << std::setprecision(1) << (c1 - c0) * 1e3 << " | " << (c2 - c1) * 1e3 << " | "
+            << std::scientific << std::setprecision(1) << worst << " |" << std::defaultfloat << std::endl;
+}
+
+void sandwich_table(const BenchConfig& b) {
+  std::cout << "\nthe claims' sandwich, one relative constraint in " << b.sandwich_every
+            << " claimed wider along one direction; CPU time of one claim_sandwich_terms call (its "
+               "own factorisation included)\n\n"
+            << "| poses | directions | nnz(L) [M] | Takahashi derivative [ms] | one solve per direction [ms] | "
+               "largest difference (of the node's largest entry) |\n"
+            << "|---|---|---|---|---|---|" << std::endl;
+  for (int n : b.sizes) sandwich_row(b, n);
+}
+
 int run(int argc, char** argv) {
   bool help = false;
   const BenchConfig b = parse(argc, argv, &help);
   if (help) return 0;
-  if (!b.sizes.empty()) return table(b), 0;
+  if (!b.sizes.empty()) {
+    table(b);
+    if (b.sandwich_every > 0) sandwich_table(b);
+    return 0;
+  }
   std::vector<Pose2> truth;
   std::vector<int> outliers;
   const opt::PoseGraph graph = build_graph(b, &truth, &outliers);
