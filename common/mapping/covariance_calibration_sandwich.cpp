@@ -3,6 +3,8 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <utility>
 
 #include "mapping/covariance_calibration.hpp"
 #include "optimization/constraints.hpp"
@@ -72,11 +74,13 @@ bool by_solves(const optimization::SparseCholesky& cholesky, int blocks, const s
   return true;
 }
 
-// B = sum g g^T on A's pattern, then the diagonal blocks of A^-1 B A^-1 from A's factor.
+// B = sum g g^T on the pattern of `a` (freed first: the factor holds what is needed of A),
+// then the diagonal blocks of A^-1 B A^-1 from A's factor, which is used up.
 optimization::FactorReport by_takahashi(optimization::SparseCholesky* cholesky,
-                                        const optimization::SymmetricBlockMatrix& a,
+                                        std::unique_ptr<optimization::NormalEquations> a,
                                         const std::vector<Direction>& directions, std::vector<Eigen::Matrix3d>* added) {
-  optimization::SymmetricBlockMatrix b = a;
+  optimization::SymmetricBlockMatrix b = a->matrix();
+  a.reset();
   b.set_zero();
   for (const Direction& g : directions) {
     if (g.from >= 0) b.add_diagonal(g.from, g.g_from * g.g_from.transpose());
@@ -87,7 +91,7 @@ optimization::FactorReport by_takahashi(optimization::SparseCholesky* cholesky,
       b.add_off_diagonal(slot, g.from, g.g_from * g.g_to.transpose());
     }
   }
-  return cholesky->sandwich_diagonal_blocks(b, added, /*keep_factor=*/false);
+  return cholesky->sandwich_diagonal_blocks(std::move(b), added, /*keep_factor=*/false);
 }
 
 }  // namespace
@@ -106,16 +110,16 @@ int claim_sandwich_terms(const optimization::PoseGraph& graph, const std::vector
   std::vector<Direction> directions;
   if (!directions_of(graph, extra, block_of_node, r.poses, &directions)) return -1;
   if (directions.empty()) return 0;
-  optimization::NormalEquations equations(graph, block_of_node);
-  equations.build(r.poses);  // A = J^T W J at the estimate (the final solve has no robust kernels)
+  auto equations = std::make_unique<optimization::NormalEquations>(graph, block_of_node);
+  equations->build(r.poses);  // A = J^T W J at the estimate (the final solve has no robust kernels)
   optimization::SolverOptions options;
   options.method = optimizer.cholesky;
   options.ordering = optimizer.ordering;
   optimization::SparseCholesky cholesky(options);
-  if (!cholesky.analyze(equations.matrix()).ok() || !cholesky.factorize(equations.matrix()).ok()) return -1;
+  if (!cholesky.analyze(equations->matrix()).ok() || !cholesky.factorize(equations->matrix()).ok()) return -1;
   std::vector<Eigen::Matrix3d> added;
   const bool takahashi = method == SandwichMethod::kTakahashi && cholesky.stats().block_aligned;
-  if (takahashi && !by_takahashi(&cholesky, equations.matrix(), directions, &added).ok()) return -1;
+  if (takahashi && !by_takahashi(&cholesky, std::move(equations), directions, &added).ok()) return -1;
   if (!takahashi) {
     added.assign(static_cast<std::size_t>(blocks), Eigen::Matrix3d::Zero());
     if (!by_solves(cholesky, blocks, directions, &added)) return -1;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <utility>
 
 #include "optimization/marginals.hpp"
 
@@ -427,7 +428,7 @@ bool permuted_like(const SymmetricBlockMatrix& b, const BlockFactor& l, const in
 
 }  // namespace
 
-FactorReport SparseCholesky::sandwich_diagonal_blocks(const SymmetricBlockMatrix& b, std::vector<Eigen::Matrix3d>* blocks,
+FactorReport SparseCholesky::sandwich_diagonal_blocks(SymmetricBlockMatrix b, std::vector<Eigen::Matrix3d>* blocks,
                                                       bool keep_factor) {
   Impl& s = *impl_;
   if (!s.factorized) return {FactorStatus::kFailed, "sandwich_diagonal_blocks() without a valid factorisation", -1};
@@ -437,7 +438,7 @@ FactorReport SparseCholesky::sandwich_diagonal_blocks(const SymmetricBlockMatrix
   // The recurrence reads a simplicial L L^T: a converted copy, or the factor itself when
   // it need not stay (its memory is then gone before the recurrence's own is allocated).
   FactorPtr copy(keep_factor ? cholmod_copy_factor(s.factor.get(), s.c()) : s.factor.release(), {s.c()});
-  if (!keep_factor) s.factorized = false;
+  if (!keep_factor) s.factorized = false, s.matrix.reset();  // A's values go too: analyze() again
   if (!copy) return failure("copy_factor", s.c()->status);
   if (!cholmod_change_factor(CHOLMOD_REAL, 1, 0, 1, 1, copy.get(), s.c()))
     return failure("change_factor", s.c()->status);
@@ -449,6 +450,7 @@ FactorReport SparseCholesky::sandwich_diagonal_blocks(const SymmetricBlockMatrix
   BlockFactor d;
   if (!permuted_like(b, l, perm, &d))
     return {FactorStatus::kFailed, "sandwich_diagonal_blocks(): B has entries outside the factor's pattern", -1};
+  { const SymmetricBlockMatrix gone = std::move(b); }  // B is in `d` now
   const std::vector<Eigen::Matrix3d> permuted = takahashi_sandwich_diagonal_blocks(l, &d);
   if (permuted.size() != l.columns.size())
     return {FactorStatus::kFailed, "sandwich_diagonal_blocks(): the factor's pattern is not chordal", -1};

@@ -97,9 +97,10 @@ class SparseCholesky {
   /// whose pattern lies in A's (the same block numbering): the derivative of the Takahashi
   /// recurrence (takahashi_sandwich_diagonal_blocks), as fast whatever B's rank. Needs a
   /// block-aligned ordering (stats().block_aligned): kFailed otherwise, and when B has an
-  /// entry outside the factor's pattern. With `keep_factor` false the factor is used up
-  /// (its memory freed before the recurrence's: analyze() and factorize() again to solve).
-  FactorReport sandwich_diagonal_blocks(const SymmetricBlockMatrix& b, std::vector<Eigen::Matrix3d>* blocks,
+  /// entry outside the factor's pattern. `b` is taken (move it in: freed once permuted).
+  /// With `keep_factor` false the factor and the matrix are used up (their memory freed
+  /// before the recurrence's): analyze() and factorize() again before the next solve.
+  FactorReport sandwich_diagonal_blocks(SymmetricBlockMatrix b, std::vector<Eigen::Matrix3d>* blocks,
                                         bool keep_factor = true);
 
   SolverStats stats() const;
