@@ -76,6 +76,14 @@ RigidFitResult fit_rigid_2d(const std::vector<Eigen::Vector2d>& source, const st
   r.status = degenerate ? RigidFitStatus::kDegenerate : RigidFitStatus::kOk;
   r.ok = !degenerate;
   r.rms_after_m = rms_residual(source, target, r.transform);
+  r.rms_after_scaled_m = r.rms_after_m;
+  if (!degenerate) {  // scale = sum(t . R s) / sum |s|^2 over the centred points
+    r.scale = std::hypot(c.cos_sum, c.sin_sum) / c.spread_source;
+    double sum = 0.0;
+    for (std::size_t i = 0; i < source.size(); ++i)
+      sum += (target[i] - ct - r.scale * rotation.rotate(source[i] - cs)).squaredNorm();
+    r.rms_after_scaled_m = std::sqrt(sum / static_cast<double>(source.size()));
+  }
   return r;
 }
 

@@ -25,6 +25,12 @@ struct RigidFitResult {
   std::size_t count = 0;            ///< point pairs used
   double rms_before_m = 0.0;        ///< RMS |target - source|
   double rms_after_m = 0.0;         ///< RMS |target - transform(source)|
+  /// The best similarity instead (Umeyama 1991: the same rotation, a scale about the
+  /// source's centroid): target ~= t' + scale R (source - c_s). 1 and rms_after_m when
+  /// the rotation is undetermined. A map whose error this takes out is too large or small
+  /// as a whole (a scale error, e.g. odometry's leaking in), not bent.
+  double scale = 1.0;
+  double rms_after_scaled_m = 0.0;  ///< RMS |target - similarity(source)|
 };
 
 struct RigidFitConfig {

@@ -38,6 +38,29 @@ TEST(RigidFit, RecoversAnExactTransform) {
   }
 }
 
+// A map 0.3 % too large, turned and shifted: the similarity fit finds the scale and leaves
+// nothing; the rigid fit keeps the scale's share of the error; a rigid copy has scale 1.
+TEST(RigidFit, SimilarityFitFindsAUniformScale) {
+  std::mt19937 rng(9);
+  const auto src = random_points(rng, 40, 100.0);
+  const Pose2 truth(5.0, 1.0, 0.4);
+  const double scale = 1.003;
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (const auto& p : src) c += p;
+  c /= static_cast<double>(src.size());
+  std::vector<Eigen::Vector2d> dst;
+  for (const auto& p : src) dst.push_back(truth.transform(c + scale * (p - c)));
+  const RigidFitResult r = fit_rigid_2d(src, dst);
+  ASSERT_TRUE(r.ok);
+  EXPECT_NEAR(r.scale, scale, 1e-12);
+  EXPECT_LT(r.rms_after_scaled_m, 1e-9);
+  EXPECT_GT(r.rms_after_m, 0.05);  // 0.3 % of points up to 140 m from the centroid
+  EXPECT_LT(heading_distance(r.transform, truth), 1e-12);
+  const RigidFitResult rigid = fit_rigid_2d(src, transformed(src, truth));
+  EXPECT_NEAR(rigid.scale, 1.0, 1e-12);
+  EXPECT_NEAR(rigid.rms_after_scaled_m, rigid.rms_after_m, 1e-9);
+}
+
 TEST(RigidFit, TwoPointsDetermineTheRotation) {
   const RigidFitResult r = fit_rigid_2d({{0, 0}, {1, 0}}, {{5, 5}, {5, 6}});
   ASSERT_TRUE(r.ok);

@@ -18,7 +18,7 @@ const char* const kJsonKeysHelp = R"(JSON output (--json), one object:
      skipped_outside_span, skipped_in_gap,
      absolute: {position_m: STATS, heading_deg: STATS},
      aligned: {fit_ok, fit_status, rotation_deg, translation_east_m,
-               translation_north_m, rms_before_m, rms_after_m,
+               translation_north_m, rms_before_m, rms_after_m, scale, rms_after_scaled_m,
                position_m: STATS, heading_deg: STATS},
      relative: {pairs, translation_m: STATS, rotation_deg: STATS}} ]
   STATS: {count, rmse, mean, median, p95, max} (heading: absolute wrapped error)
@@ -87,6 +87,8 @@ std::string aligned(const eval::TrajectoryScores& s) {
       .num("translation_north_m", fit.transform.y)
       .num("rms_before_m", fit.rms_before_m)
       .num("rms_after_m", fit.rms_after_m)
+      .num("scale", fit.scale)
+      .num("rms_after_scaled_m", fit.rms_after_scaled_m)
       .add("position_m", stats(s.aligned.position_m))
       .add("heading_deg", stats(s.aligned.heading_deg))
       .json();

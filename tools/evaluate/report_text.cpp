@@ -121,6 +121,8 @@ std::string format_table(const Evaluation& e) {
   t.row("fit rotation [deg]", [](const EstimateScore& r) { return fixed(rad_to_deg(r.scores.alignment.transform.heading)); });
   t.row("fit translation east [m]", [](const EstimateScore& r) { return fixed(r.scores.alignment.transform.x); });
   t.row("fit translation north [m]", [](const EstimateScore& r) { return fixed(r.scores.alignment.transform.y); });
+  t.row("with a scale too: scale", [](const EstimateScore& r) { return fixed(r.scores.alignment.scale, 5); });
+  t.row("with a scale too: RMSE [m]", [](const EstimateScore& r) { return fixed(r.scores.alignment.rms_after_scaled_m); });
   stats_rows(t, "position", "m", [](const EstimateScore& r) -> const eval::ErrorStats& { return r.scores.aligned.position_m; }, true);
   stats_rows(t, "heading", "deg", [](const EstimateScore& r) -> const eval::ErrorStats& { return r.scores.aligned.heading_deg; }, false);
   t.heading("relative: motion between consecutive matched poses");
