@@ -191,6 +191,18 @@ BlockFactor extract_blocks(const cholmod_factor* l) {
   return f;
 }
 
+// The original block of the factor's k-th block column (`perm`: CHOLMOD's permutation of
+// the variables, nullptr for the natural order; block-aligned).
+int original_block(const int* perm, std::size_t k) { return perm ? perm[kB * k] / kB : static_cast<int>(k); }
+
+// Blocks in the factor's order back into the original one.
+void unpermute_blocks(const std::vector<Eigen::Matrix3d>& permuted, const int* perm,
+                      std::vector<Eigen::Matrix3d>* blocks) {
+  blocks->assign(permuted.size(), Eigen::Matrix3d::Zero());
+  for (std::size_t k = 0; k < permuted.size(); ++k)
+    (*blocks)[static_cast<std::size_t>(original_block(perm, k))] = permuted[k];
+}
+
 }  // namespace
 
 const char* to_string(CholeskyMethod method) {
@@ -378,11 +390,7 @@ FactorReport SparseCholesky::inverse_diagonal_blocks(std::vector<Eigen::Matrix3d
   if (!cholmod_change_factor(CHOLMOD_REAL, 1, 0, 1, 1, copy.get(), s.c()))
     return failure("change_factor", s.c()->status);
   if (method == MarginalMethod::kSparseSolves || !s.stats.block_aligned) return s.solve_blocks(copy.get(), blocks);
-  const std::vector<Eigen::Matrix3d> permuted = takahashi_diagonal_blocks(extract_blocks(copy.get()));
-  const int* perm = static_cast<const int*>(copy->Perm);
-  blocks->assign(permuted.size(), Eigen::Matrix3d::Zero());
-  for (std::size_t k = 0; k < permuted.size(); ++k)
-    (*blocks)[static_cast<std::size_t>(perm ? perm[kB * k] / kB : static_cast<int>(k))] = permuted[k];
+  unpermute_blocks(takahashi_diagonal_blocks(extract_blocks(copy.get())), static_cast<const int*>(copy->Perm), blocks);
   return {};
 }
 
@@ -393,7 +401,7 @@ namespace {
 bool permuted_like(const SymmetricBlockMatrix& b, const BlockFactor& l, const int* perm, BlockFactor* out) {
   const int nb = b.num_blocks();
   std::vector<int> position(static_cast<std::size_t>(nb));
-  for (int k = 0; k < nb; ++k) position[static_cast<std::size_t>(perm ? perm[kB * k] / kB : k)] = k;
+  for (int k = 0; k < nb; ++k) position[static_cast<std::size_t>(original_block(perm, static_cast<std::size_t>(k)))] = k;
   out->columns.resize(l.columns.size());
   for (std::size_t j = 0; j < l.columns.size(); ++j) {
     out->columns[j].diagonal.setZero();
@@ -454,9 +462,7 @@ FactorReport SparseCholesky::sandwich_diagonal_blocks(SymmetricBlockMatrix b, st
   const std::vector<Eigen::Matrix3d> permuted = takahashi_sandwich_diagonal_blocks(l, &d);
   if (permuted.size() != l.columns.size())
     return {FactorStatus::kFailed, "sandwich_diagonal_blocks(): the factor's pattern is not chordal", -1};
-  blocks->assign(permuted.size(), Eigen::Matrix3d::Zero());
-  for (std::size_t k = 0; k < permuted.size(); ++k)
-    (*blocks)[static_cast<std::size_t>(perm ? perm[kB * k] / kB : static_cast<int>(k))] = permuted[k];
+  unpermute_blocks(permuted, perm, blocks);
   return {};
 }
 

@@ -54,6 +54,14 @@ std::vector<std::pair<int, int>> ring_with_chords(int blocks) {
   return pairs;
 }
 
+// Analyzes and factorizes s.sparse with `solver`, its ordering block-aligned (fatal failures
+// otherwise: call through ASSERT_NO_FATAL_FAILURE).
+void factor_block_aligned(SparseCholesky* solver, const RandomSystem& s) {
+  ASSERT_TRUE(solver->analyze(s.sparse).ok());
+  ASSERT_TRUE(solver->stats().block_aligned);
+  ASSERT_TRUE(solver->factorize(s.sparse).ok());
+}
+
 TEST(SymmetricBlockMatrix, PatternIsSortedUpperTriangle) {
   const SymmetricBlockMatrix m(4, {{3, 1}, {0, 1}, {1, 0}});
   const auto& p = m.column_starts();
@@ -116,9 +124,7 @@ TEST(SparseCholesky, InverseDiagonalBlocksMatchDenseInverse) {
         const auto pairs = ring_with_chords(blocks);
         const RandomSystem s = random_system(blocks, pairs, &rng);
         SparseCholesky solver(SolverOptions{method, ordering});
-        ASSERT_TRUE(solver.analyze(s.sparse).ok());
-        EXPECT_TRUE(solver.stats().block_aligned);
-        ASSERT_TRUE(solver.factorize(s.sparse).ok());
+        ASSERT_NO_FATAL_FAILURE(factor_block_aligned(&solver, s));
         std::vector<Eigen::Matrix3d> inv;
         ASSERT_TRUE(solver.inverse_diagonal_blocks(&inv, marginals).ok());
         ASSERT_EQ(inv.size(), static_cast<std::size_t>(blocks));
@@ -146,9 +152,7 @@ TEST(SparseCholesky, SandwichDiagonalBlocksMatchTheDenseProduct) {
       const auto pairs = ring_with_chords(blocks);
       const RandomSystem a = random_system(blocks, pairs, &rng);
       SparseCholesky solver(SolverOptions{method, ordering});
-      ASSERT_TRUE(solver.analyze(a.sparse).ok());
-      ASSERT_TRUE(solver.stats().block_aligned);
-      ASSERT_TRUE(solver.factorize(a.sparse).ok());
+      ASSERT_NO_FATAL_FAILURE(factor_block_aligned(&solver, a));
       const Eigen::MatrixXd a_inv = a.dense.ldlt().solve(Eigen::MatrixXd::Identity(3 * blocks, 3 * blocks));
       // Low rank: g g^T for a few pairs of the pattern (a direction on each end of a link).
       SymmetricBlockMatrix low(blocks, pairs);
