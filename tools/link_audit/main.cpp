@@ -44,6 +44,18 @@ Pose2 truth_at(const umbra::Trajectory& t, double time_s) {
                umbra::wrap_angle(a.pose.heading + s * umbra::angle_diff(b.pose.heading, a.pose.heading)));
 }
 
+// The covariance of p^-1 from that of p (x, y, heading): J C J^T with
+// J = [-R^T, perp(R^T t); 0, -1].
+Eigen::Matrix3d inverse_covariance(const Pose2& p, const Eigen::Matrix3d& c) {
+  const Eigen::Matrix2d rt = p.rotation().transpose();
+  const Eigen::Vector2d v = rt * p.translation();
+  Eigen::Matrix3d j = Eigen::Matrix3d::Zero();
+  j.topLeftCorner<2, 2>() = -rt;
+  j(0, 2) = -v.y(), j(1, 2) = v.x();
+  j(2, 2) = -1.0;
+  return j * c * j.transpose();
+}
+
 struct Row {
   std::string kind;
   int from = 0, to = 0;
@@ -66,13 +78,14 @@ void write_row(std::FILE* out, const Row& r, const std::vector<Pose2>& truth, co
 int run(int argc, char** argv) {
   std::string log, truth_path, out_path;
   std::vector<std::string> configs, sets;
-  bool print_config = false, skip_references = false;
+  bool print_config = false, skip_references = false, reverse = false;
   umbra::app::Options opt("link_audit", "--log LOG --truth GT.tum --out CSV [--config FILE] [--set key=value]",
                           "The front end's links (and reference registrations) against exact truth.");
   opt.value("log", "LOG", "simulated drive", &log, true);
   opt.value("truth", "GT.tum", "its exact truth", &truth_path, true);
   opt.value("out", "CSV", "one row per link", &out_path, true);
   opt.flag("frontend-only", "only the front end's links", &skip_references);
+  opt.flag("reverse", "also each reference pair the other way round, inverted (pair_rev rows)", &reverse);
   opt.config_options(&configs, &sets, &print_config);
   if (!opt.parse(argc, argv)) return 0;
   umbra::mapper::MapperConfig config;
@@ -151,6 +164,18 @@ int run(int argc, char** argv) {
           write_row(out, {"pair_true_" + std::to_string(gap), j, k, b.pose, mc.icp_covariance_scale * b.covariance,
                           odo_rel(j, k)},
                     truth, travel);
+        // The same pair the other way round (frame j's scan onto frame k's), inverted: a
+        // bias that changes sign comes from which scan is the reference.
+        if (reverse) {
+          const registration::ReferenceScan back(frames[static_cast<std::size_t>(k)].scan);
+          registration::IcpPrior rp = prior;
+          rp.guess = prior.guess.inverse();
+          const registration::IcpResult r = registration::align(back, frames[static_cast<std::size_t>(j)].scan, rp, mc.icp);
+          if (r.trusted)
+            write_row(out, {"pair_rev_" + std::to_string(gap), j, k, r.pose.inverse(),
+                            mc.icp_covariance_scale * inverse_covariance(r.pose, r.covariance), odo_rel(j, k)},
+                      truth, travel);
+        }
       }
       // The local map placed by the truth, registered from the odometry guess.
       const registration::ReferenceScan lm =
