@@ -90,6 +90,14 @@ std::string format_summary(const CollectedDrive& d, const mapping::MappingResult
            "dropped as outliers after the solve\n",
            r->sequential.kept, r->sequential.tried, r->loops.kept, r->loops.tried, r->dense.kept, r->dense.tried,
            r->outliers_dropped);
+  if (r->scan_adjustment.rounds > 0 || !r->scan_adjustment.message.empty()) {
+    const auto& a = r->scan_adjustment;
+    s += a.ok ? format("  scans      adjusted to each other: %d rounds%s, %d lines, %ld point residuals, RMS %.1f -> %.1f mm, "
+                       "last step %.1f mm\n",
+                       a.rounds, a.converged ? " (converged)" : "", a.cells, a.points, 1000.0 * a.rms_first_m,
+                       1000.0 * a.rms_last_m, 1000.0 * a.max_step_m)
+              : "  scans      not adjusted: " + a.message + "\n";
+  }
   s += format("  loop seeds %zu correlative searches, %zu found a match; %zu large closures never confirmed\n",
            r->correlative_searches, r->correlative_found, r->loops_unconfirmed);
   s += format("  front end  %zu sequential matches failed from the odometry guess, %zu recovered by a correlative "

@@ -299,6 +299,25 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
   p.add(k + "dense.max_per_frame", &d.max_per_frame, {0, 100}, "frames", "at most this many per frame, one per visit");
   p.add(k + "dense.sigma_translation_m", &d.sigma_translation_m, {0.001, 100.0}, "m", "prediction sigma of the optimised poses");
   p.add(k + "dense.sigma_rotation_deg", &d.sigma_rotation_deg, {0.001, 180.0}, "deg", "rotation sigma likewise");
+  auto& a = c.scan_adjustment;
+  p.add(k + "scan_adjustment.enabled", &a.enabled,
+        "after the final solve, fit the map frames' scans to each other directly (lines per cell, all poses at once)");
+  p.add(k + "scan_adjustment.cell_size_m", &a.cell_size_m, {0.05, 100.0}, "m", "square cells, each holding one piece of wall ...");
+  p.add(k + "scan_adjustment.normal_bins", &a.normal_bins, {1, 180}, "bins", "... per normal direction over 180 deg");
+  p.add(k + "scan_adjustment.min_frames_per_cell", &a.min_frames_per_cell, {2, 100000}, "frames", "a cell fewer frames saw holds no line");
+  p.add(k + "scan_adjustment.min_points_per_cell", &a.min_points_per_cell, {3, 100000}, "points", "... nor one with fewer points");
+  p.add(k + "scan_adjustment.max_frames_per_cell", &a.max_frames_per_cell, {0, 100000}, "frames",
+        "at most this many frames per cell, spread over those that saw it (0: all)");
+  p.add(k + "scan_adjustment.max_line_rms_m", &a.max_line_rms_m, {0.0, 10.0}, "m", "a cell whose points lie farther from their line (RMS) is no straight wall");
+  p.add(k + "scan_adjustment.point_sigma_m", &a.point_sigma_m, {1e-4, 10.0}, "m", "one point's distance to its line, 1 sigma");
+  p.add(k + "scan_adjustment.point_range_noise_m", &a.point_range_noise_m, {0.0, 1.0}, "m",
+        "the laser's range sigma per point (with point_bearing_noise_deg; both 0: every point point_sigma_m)");
+  p.add(k + "scan_adjustment.point_bearing_noise_deg", &a.point_bearing_noise_deg, {0.0, 5.0}, "deg", "the laser's bearing sigma per point");
+  p.add(k + "scan_adjustment.robust_scale", &a.robust_scale, {0.1, 1000.0}, "sigma", "Cauchy kernel on the point residuals");
+  p.add(k + "scan_adjustment.max_rounds", &a.max_rounds, {1, 1000}, "count", "rounds of linearisation and damped solve");
+  p.add(k + "scan_adjustment.reassociate_rounds", &a.reassociate_rounds, {1, 1000}, "count", "the points go to cells afresh every this many rounds");
+  p.add(k + "scan_adjustment.registration_weight", &c.scan_adjustment_registration_weight, {0.0, 1.0}, "",
+        "the registrations' share of their information in the adjustment (0: left out; the GPS and odometry stay)");
 }
 
 }  // namespace umbra::config

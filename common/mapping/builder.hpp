@@ -82,6 +82,11 @@ class Builder {
   enum class Solve { kIncremental, kRobust, kFinal };
   /// Nodes below `first_free` are held where they are.
   optimization::OptimizationResult solve(int node_limit, Solve mode, int first_free = 0);
+  /// The whole network's graph as the final solve sees it (registrations at `registration_weight`
+  /// of their information, 0: none) and the nodes it holds (ghosts).
+  optimization::PoseGraph final_graph(double registration_weight, std::vector<bool>* fixed) const;
+  /// After the final solve (MappingConfig::scan_adjustment).
+  void adjust_scans();
   optimization::OptimizationResult solve_local(int node_limit, int first_free);
   /// The optimiser's configuration of a solve: the working tolerances unless `final`.
   optimization::OptimizerConfig working_optimizer(bool final) const;

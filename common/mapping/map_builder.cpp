@@ -362,6 +362,11 @@ MappingResult Builder::run() {
     return result_;
   }
   result_.ok = true;
+  if (config_.scan_adjustment.enabled) {
+    t0 = Clock::now();
+    adjust_scans();
+    time_stage("scan adjustment", t0);
+  }
   place_ghosts_on_map();
   result_.gps_fit = gps_fit_report(network_.frames(), network_.poses(), gps_, config_.gps);
   select_map_frames();

@@ -31,6 +31,7 @@
 #include "mapping/network.hpp"
 #include "mapping/keyframes.hpp"
 #include "optimization/lu_milios.hpp"
+#include "optimization/scan_adjustment.hpp"
 
 namespace umbra::mapping {
 
@@ -58,6 +59,11 @@ struct MappingConfig {
   /// no pose moves more than this (the final solve converges to optimizer's tolerances).
   double working_convergence_m = 1e-4;
   double working_convergence_deg = 1e-3;
+  /// After the final solve: the map frames' scans fitted to each other directly
+  /// (optimization/scan_adjustment.hpp), with the GPS, the odometry and the registrations
+  /// at registration_weight (0: left out: the scans carry what they summarised).
+  optimization::ScanAdjustmentConfig scan_adjustment;
+  double scan_adjustment_registration_weight = 0.0;
 };
 
 /// Frames one at a time, in build_map's order (drives 0, 1, ... in turn, each drive's
@@ -209,6 +215,9 @@ struct MappingResult {
   /// poses).
   std::vector<Link> network_links;
   std::vector<std::size_t> network_visitors;
+  /// MappingConfig::scan_adjustment, when enabled: what it did (the frames' covariances
+  /// stay those of the final solve).
+  optimization::ScanAdjustmentResult scan_adjustment;
 };
 
 MappingResult build_map(const std::vector<KeyFrame>& frames, const std::vector<GpsObservation>& gps,

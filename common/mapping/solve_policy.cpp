@@ -202,4 +202,37 @@ std::size_t Builder::drop_outliers(const std::vector<double>& mahalanobis) {
   return dropped;
 }
 
+optimization::PoseGraph Builder::final_graph(double registration_weight, std::vector<bool>* fixed) const {
+  const int n = network_.size();
+  optimization::PoseGraph graph;
+  for (int k = 0; k < n; ++k) graph.add_node(network_.pose(k));
+  for (const auto& p : priors_)
+    if (p.anchor && p.frame < n) graph.add_prior(p.frame, p.pose, p.covariance);
+  for (const auto& l : network_.links()) {
+    const bool registration = l.kind != NetworkEdge::Kind::kOdometry;
+    if (registration && !(registration_weight > 0.0)) continue;
+    const double scale = registration ? registration_scale_ / registration_weight : odometry_scale_;
+    graph.add_relative(l.from, l.to, l.measurement, scale * l.covariance);
+  }
+  add_gps_constraints(network_.frames(), gps_, config_.gps, static_cast<std::size_t>(n), &graph);
+  fixed->assign(static_cast<std::size_t>(n), false);
+  for (int k = 0; k < n; ++k) (*fixed)[static_cast<std::size_t>(k)] = role(k) == Role::kGhost;
+  return graph;
+}
+
+// The scans fitted to each other directly: the map frames' poses move, their covariances
+// stay the final solve's.
+void Builder::adjust_scans() {
+  std::vector<bool> fixed;
+  const optimization::PoseGraph graph = final_graph(config_.scan_adjustment_registration_weight, &fixed);
+  std::vector<const ScanPoints*> scans(static_cast<std::size_t>(network_.size()), nullptr);
+  for (int k = 0; k < network_.size(); ++k)
+    if (role(k) != Role::kGhost && !network_.frame(k).scan.empty()) scans[static_cast<std::size_t>(k)] = &network_.frame(k).scan;
+  result_.scan_adjustment = optimization::adjust_scans(graph, scans, fixed, config_.scan_adjustment, working_optimizer(true));
+  if (!result_.scan_adjustment.ok) return;
+  for (int k = 0; k < network_.size(); ++k) network_.pose(k) = result_.scan_adjustment.poses[static_cast<std::size_t>(k)];
+  if (result_.final_solve.poses.size() == result_.scan_adjustment.poses.size())
+    result_.final_solve.poses = result_.scan_adjustment.poses;
+}
+
 }  // namespace umbra::mapping::detail

@@ -1,5 +1,6 @@
 umbra_add_stage(optimization
   SOURCES robust_kernel.cpp constraints.cpp pose_graph.cpp gauge.cpp block_matrix.cpp
           normal_equations.cpp marginals.cpp sparse_solver.cpp lu_milios.cpp
+          scan_adjustment.cpp
   DEPS umbra_core
   PRIVATE_DEPS CHOLMOD::CHOLMOD)

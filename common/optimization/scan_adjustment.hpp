@@ -1,0 +1,84 @@
+#pragma once
+// Scan adjustment: the frames' scans fitted to each other directly, all poses at once.
+//
+// The map optimisation of Yang et al. 2011 (section 3.4, after Lu & Milios 1997) sees
+// the scans only through the pairwise registrations it was given: each summarises two
+// scans in one relative pose and a covariance, and a chain of them random-walks. Here the
+// scans themselves are the measurements, as in bundle adjustment: the map is cut into
+// cells (and by normal direction), each cell holding the points of a straight piece of
+// wall that many frames saw; each cell's line is an unknown, every point's distance to
+// its cell's line a residual, and the lines are eliminated (Schur complement) so that the
+// poses are solved together with the pose graph's other constraints (GPS, odometry,
+// priors) by one sparse Cholesky per round. It is the 2D form of BALM's plane adjustment
+// (Liu & Zhang 2021) with explicit line parameters.
+//
+// Algorithm code: no I/O, no printing; problems come back in the result.
+#include <string>
+#include <vector>
+
+#include "core/pose2.hpp"
+#include "core/scan_points.hpp"
+#include "optimization/optimizer_config.hpp"
+#include "optimization/pose_graph.hpp"
+
+namespace umbra::optimization {
+
+struct ScanAdjustmentConfig {
+  bool enabled = false;
+  double cell_size_m = 1.0;            ///< square cells of the map frame
+  int normal_bins = 8;                 ///< cells are split by normal direction over 180 deg
+  int min_frames_per_cell = 3;         ///< a cell fewer frames saw holds no line
+  int min_points_per_cell = 6;
+  int max_frames_per_cell = 60;        ///< frames beyond this (spread over the observers) are left out of a cell
+  double max_line_rms_m = 0.06;        ///< a cell whose points lie farther from their line (RMS) is no straight wall
+  double point_sigma_m = 0.03;         ///< one point's distance to its line, 1 sigma (with no noise model)
+  /// The laser's noise per point (0, 0: every point point_sigma_m): a point at range r sits
+  /// range_noise along its ray and r bearing_noise across it, so its distance to a line of
+  /// normal n has variance range^2 cos^2 + (r bearing)^2 sin^2 of the ray's incidence,
+  /// plus point_sigma_m^2 for the wall's own roughness.
+  double point_range_noise_m = 0.0;
+  double point_bearing_noise_deg = 0.0;
+  double robust_scale = 3.0;           ///< Cauchy kernel on the point residuals [sigma]
+  int max_rounds = 5;                  ///< rounds of linearisation and damped solve
+  int reassociate_rounds = 5;          ///< the points go to cells afresh every this many rounds
+  double convergence_translation_m = 1e-4;
+  double convergence_heading_rad = 1e-5;
+};
+
+struct ScanAdjustmentResult {
+  bool ok = false;
+  std::string message;  ///< why not, when !ok
+  bool converged = false;
+  int rounds = 0;
+  std::vector<Pose2> poses;  ///< the adjusted poses (the graph's initial ones when nothing ran)
+  int cells = 0;             ///< lines in the last round
+  long points = 0;           ///< point residuals in the last round
+  double rms_first_m = 0.0;  ///< RMS point-to-line residual (inliers of the kernel) in the first round
+  double rms_last_m = 0.0;   ///< ... and in the last
+  double max_step_m = 0.0;   ///< largest translation of a pose in the last round
+};
+
+/// The scans' joint cost at `poses` (each cell's line fitted to its points by principal
+/// axes, as the adjustment's first round does): how well the scans agree with each other
+/// there, whatever made the poses.
+struct ScanCost {
+  int cells = 0;
+  long points = 0;
+  double sq_sum_m2 = 0.0;      ///< sum of squared point-to-line distances
+  double robust_cost = 0.0;    ///< sum of rho(u^2) over the points, u in sigmas, Cauchy at robust_scale
+  double inlier_rms_m = 0.0;
+};
+/// `cells_at`: the points go to cells by these poses instead (the same cells for two pose
+/// sets compared; nullptr: by `poses`).
+ScanCost scan_cost(const std::vector<const ScanPoints*>& scans, const std::vector<Pose2>& poses,
+                   const ScanAdjustmentConfig& config, const std::vector<Pose2>* cells_at = nullptr);
+
+/// Adjusts the poses of `graph` (its initial poses: the solved map) so that the scans
+/// (`scans[k]`: frame k's points and unit normals in its robot frame; nullptr or empty
+/// for none) agree with each other and with the graph's constraints. Nodes in `fixed` (or
+/// node 0 when the graph has no absolute constraint) are held.
+ScanAdjustmentResult adjust_scans(const PoseGraph& graph, const std::vector<const ScanPoints*>& scans,
+                                  const std::vector<bool>& fixed, const ScanAdjustmentConfig& config,
+                                  const OptimizerConfig& solver = {});
+
+}  // namespace umbra::optimization

@@ -1,0 +1,136 @@
+// scan_cost MAP GT.tum: the map frames' scans' joint cost (optimization/scan_adjustment.hpp)
+// at the map's poses and at the ground truth's, to tell whether the scans themselves
+// prefer the truth to the map (a development tool; see DEVELOPERS.md).
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "core/angles.hpp"
+#include "io/map_file.hpp"
+#include "io/pose_file.hpp"
+#include "optimization/scan_adjustment.hpp"
+
+namespace {
+
+bool pose_at(const umbra::Trajectory& t, double s, umbra::Pose2* out) {
+  const auto it = std::lower_bound(t.begin(), t.end(), s, [](const umbra::TimedPose& p, double v) { return p.timestamp_s < v; });
+  if (it == t.end() || it == t.begin()) {
+    if (it != t.end() && std::abs(it->timestamp_s - s) < 1e-3) return *out = it->pose, true;
+    return false;
+  }
+  const auto& b = *it;
+  const auto& a = *(it - 1);
+  *out = umbra::interpolate(a.pose, b.pose, (s - a.timestamp_s) / (b.timestamp_s - a.timestamp_s));
+  return true;
+}
+
+// RMS of |a_k - (R b_k + t)| after the best rigid fit of b to a (positions).
+double rigid_rms(const std::vector<umbra::Pose2>& a, const std::vector<umbra::Pose2>& b) {
+  Eigen::Vector2d ma = Eigen::Vector2d::Zero(), mb = Eigen::Vector2d::Zero();
+  for (std::size_t k = 0; k < a.size(); ++k) ma += a[k].translation(), mb += b[k].translation();
+  ma /= static_cast<double>(a.size()), mb /= static_cast<double>(b.size());
+  double sxx = 0, sxy = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const Eigen::Vector2d u = b[k].translation() - mb, v = a[k].translation() - ma;
+    sxx += u.dot(v), sxy += u.x() * v.y() - u.y() * v.x();
+  }
+  const double th = std::atan2(sxy, sxx);
+  const Eigen::Rotation2Dd rot(th);
+  double sum = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) sum += (a[k].translation() - ma - rot * (b[k].translation() - mb)).squaredNorm();
+  return std::sqrt(sum / static_cast<double>(a.size()));
+}
+
+void print(const char* label, const umbra::optimization::ScanCost& c) {
+  std::printf("%-14s cells %6d points %8ld  sum r^2 %10.3f m^2  robust %10.3f  inlier rms %.2f mm\n", label, c.cells,
+              c.points, c.sq_sum_m2, c.robust_cost, 1000.0 * c.inlier_rms_m);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3 || std::string(argv[1]) == "--help") {
+    std::fprintf(argc < 3 ? stderr : stdout, "Usage: scan_cost MAP GT.tum [CELL_M [SIGMA_M [W [ROUNDS [ODO_SIGMA_M]]]]]\n");
+    return argc < 3 ? 2 : 0;
+  }
+  try {
+    const umbra::Map map = umbra::io::read_map(argv[1]);
+    const umbra::Trajectory gt = umbra::io::read_tum(argv[2]);
+    umbra::optimization::ScanAdjustmentConfig config;
+    if (argc > 3) config.cell_size_m = std::atof(argv[3]);
+    if (argc > 4) config.point_sigma_m = std::atof(argv[4]);
+    if (const char* e = std::getenv("SA_RANGE")) config.point_range_noise_m = std::atof(e);
+    if (const char* e = std::getenv("SA_BEARING")) config.point_bearing_noise_deg = std::atof(e);
+    std::vector<const umbra::ScanPoints*> scans;
+    std::vector<umbra::Pose2> est, truth;
+    for (const auto& f : map.frames) {
+      umbra::Pose2 p;
+      if (!pose_at(gt, f.timestamp_s, &p)) continue;
+      scans.push_back(&f.scan), est.push_back(f.pose), truth.push_back(p);
+    }
+    std::printf("%zu of %zu map frames inside the ground truth\n", scans.size(), map.frames.size());
+    print("map poses", umbra::optimization::scan_cost(scans, est, config));
+    print("ground truth", umbra::optimization::scan_cost(scans, truth, config));
+    umbra::optimization::ScanAdjustmentConfig all = config;  // every cell the truth makes, no line test
+    all.max_line_rms_m = 10.0;
+    std::printf("the ground truth's cells, every one kept:\n");
+    print("map poses", umbra::optimization::scan_cost(scans, est, all, &truth));
+    print("ground truth", umbra::optimization::scan_cost(scans, truth, all, &truth));
+    // The map's smooth error (its difference from the truth, averaged over +-W frames) added
+    // to the truth s times: the scans' chi-square along that mode (cells by the truth).
+    const int w = argc > 5 ? std::atoi(argv[5]) : 25;
+    std::vector<Eigen::Vector3d> diff(truth.size()), smooth(truth.size(), Eigen::Vector3d::Zero());
+    for (std::size_t k = 0; k < truth.size(); ++k)
+      diff[k] = Eigen::Vector3d(est[k].x - truth[k].x, est[k].y - truth[k].y, umbra::angle_diff(est[k].heading, truth[k].heading));
+    // the est is in the map frame, the truth in its own: take out the mean (a rigid shift
+    // would cost nothing anyway)
+    for (std::size_t k = 0; k < truth.size(); ++k) {
+      int m = 0;
+      for (int j = static_cast<int>(k) - w; j <= static_cast<int>(k) + w; ++j)
+        if (j >= 0 && j < static_cast<int>(truth.size())) smooth[k] += diff[static_cast<std::size_t>(j)], ++m;
+      smooth[k] /= m;
+    }
+    const double s2 = all.point_sigma_m * all.point_sigma_m;
+    const double c0 = umbra::optimization::scan_cost(scans, truth, all, &truth).sq_sum_m2;
+    std::printf("chi2 along the map's smooth error (+-%d frames), truth + s * error, sigma %.3f m:\n", w, all.point_sigma_m);
+    for (double sc : {-1.0, -0.5, -0.25, 0.25, 0.5, 1.0}) {
+      std::vector<umbra::Pose2> p(truth.size());
+      for (std::size_t k = 0; k < truth.size(); ++k)
+        p[k] = umbra::Pose2(truth[k].x + sc * smooth[k].x(), truth[k].y + sc * smooth[k].y(),
+                            umbra::wrap_angle(truth[k].heading + sc * smooth[k].z()));
+      const double c = umbra::optimization::scan_cost(scans, p, all, &truth).sq_sum_m2;
+      std::printf("  s %+5.2f  d chi2 %+10.1f\n", sc, (c - c0) / s2);
+    }
+    // The adjustment alone (no GPS, no odometry; first and last frame held) from the map's
+    // poses and from the truth: the RMS position difference to the truth after a rigid fit.
+    const int rounds = argc > 6 ? std::atoi(argv[6]) : 5;
+    for (int from_truth = 0; from_truth < 2; ++from_truth) {
+      umbra::optimization::PoseGraph g;
+      const std::vector<umbra::Pose2>& start = from_truth ? truth : est;
+      for (const auto& p : start) g.add_node(p);
+      // its own consecutive steps as weak odometry (what the frames' chain says)
+      const double os = argc > 7 ? std::atof(argv[7]) : 0.0;
+      if (os > 0.0)
+        for (std::size_t k = 1; k < start.size(); ++k)
+          g.add_relative(static_cast<int>(k - 1), static_cast<int>(k), start[k - 1].between(start[k]),
+                         Eigen::Vector3d(os * os, os * os, 0.1 * os * 0.1 * os).asDiagonal().toDenseMatrix());
+      std::vector<bool> fixed(truth.size(), false);
+      fixed.front() = fixed.back() = true;
+      umbra::optimization::ScanAdjustmentConfig ac = config;
+      ac.max_rounds = rounds;
+      const auto r = umbra::optimization::adjust_scans(g, scans, fixed, ac);
+      std::printf("adjusted from %-12s ok %d rounds %d converged %d last step %.1f mm rms %.2f -> %.2f mm: rigid-fit RMS to truth %.3f m (before %.3f m)\n",
+                  from_truth ? "the truth" : "the map", r.ok, r.rounds, r.converged, 1000 * r.max_step_m, 1000 * r.rms_first_m,
+                  1000 * r.rms_last_m, rigid_rms(r.poses, truth), rigid_rms(from_truth ? truth : est, truth));
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "scan_cost: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
