@@ -83,6 +83,7 @@ std::vector<WorldScan> place_scans(const std::vector<const ScanPoints*>& scans, 
     const ScanPoints& s = *scans[k];
     out[k].points.reserve(s.size()), out[k].normals.reserve(s.size());
     for (std::size_t i = 0; i < s.size(); ++i) {
+      if (s.points[i].squaredNorm() > c.max_range_m * c.max_range_m) continue;
       out[k].points.push_back(poses[k].transform(s.points[i]));
       out[k].normals.push_back(poses[k].rotate(s.normals[i]));
       out[k].variance.push_back(point_variance(s.points[i], s.normals[i], c));
@@ -134,6 +135,12 @@ bool fit_line(const std::vector<Eigen::Vector2d>& q, const std::vector<Eigen::Ve
   Eigen::Vector2d n = eig.eigenvectors().col(0);
   for (const auto& m : normals) nsum += m;
   if (n.dot(nsum) < 0.0) n = -n;
+  double turn2 = 0.0;
+  for (const auto& m : normals) {
+    const double a = std::atan2(n.x() * m.y() - n.y() * m.x(), n.dot(m));
+    turn2 += a * a;
+  }
+  if (std::sqrt(turn2 / static_cast<double>(normals.size())) > c.max_normal_rms_deg * M_PI / 180.0) return false;
   *centroid = mean, *normal = n;
   return true;
 }
@@ -141,7 +148,7 @@ bool fit_line(const std::vector<Eigen::Vector2d>& q, const std::vector<Eigen::Ve
 using Cells = std::vector<std::vector<Observation>>;
 
 RoundCells linearise_cells(const std::vector<WorldScan>& world, const std::vector<Pose2>& poses,
-                           const ScanAdjustmentConfig& c, const Cells& cells) {
+                           const ScanAdjustmentConfig& c, const Cells& cells, bool plain = false) {
   RoundCells out;
   for (const auto& obs : cells) {
     const std::vector<int> frames = kept_frames(obs, c.max_frames_per_cell);
@@ -173,7 +180,7 @@ RoundCells linearise_cells(const std::vector<WorldScan>& world, const std::vecto
       const Eigen::Vector2d rel = q[i] - mu;
       const double r = n.dot(rel);  // distance to the line
       const double u = r / std::sqrt(variance[i]);
-      const double w = 1.0 / (1.0 + (u / c.robust_scale) * (u / c.robust_scale)) / variance[i];  // Cauchy IRLS weight
+      const double w = (plain ? 1.0 : 1.0 / (1.0 + (u / c.robust_scale) * (u / c.robust_scale))) / variance[i];  // Cauchy IRLS weight
       const Eigen::Vector3d j(n.x(), n.y(), n.dot(perp(q[i] - pose.translation())));  // d r / d pose
       const Eigen::Vector2d a(t.dot(rel), -1.0);                                       // d r / d line
       term.a += w * a * a.transpose();
@@ -183,10 +190,40 @@ RoundCells linearise_cells(const std::vector<WorldScan>& world, const std::vecto
       term.g_pose[slot] += w * j * r;
       ++out.points;
       out.sq_sum += r * r;
-      out.robust_cost += c.robust_scale * c.robust_scale * std::log1p((u / c.robust_scale) * (u / c.robust_scale));
+      out.robust_cost += plain ? u * u : c.robust_scale * c.robust_scale * std::log1p((u / c.robust_scale) * (u / c.robust_scale));
       if (std::abs(u) < c.robust_scale) out.inlier_sq_sum += r * r, ++out.inliers;
     }
     out.terms.push_back(std::move(term));
+  }
+  return out;
+}
+
+// The cells with their outliers taken out: the points farther than robust_scale sigma from
+// their cell's line at `world` (a cell that holds no line keeps none). Between two
+// re-associations the cost is then a plain least-squares one the damped steps descend
+// exactly (lines refitted by principal axes, weights 1 / variance).
+Cells inliers_only(const std::vector<WorldScan>& world, const Cells& cells, const ScanAdjustmentConfig& c) {
+  Cells out;
+  for (const auto& obs : cells) {
+    const std::vector<int> frames = kept_frames(obs, c.max_frames_per_cell);
+    if (static_cast<int>(frames.size()) < c.min_frames_per_cell) continue;
+    std::vector<Observation> used;
+    std::vector<Eigen::Vector2d> q, normals;
+    std::vector<double> variance;
+    for (const auto& o : obs)
+      if (std::binary_search(frames.begin(), frames.end(), o.frame)) {
+        const WorldScan& ws = world[static_cast<std::size_t>(o.frame)];
+        used.push_back(o);
+        q.push_back(ws.points[static_cast<std::size_t>(o.point)]);
+        normals.push_back(ws.normals[static_cast<std::size_t>(o.point)]);
+        variance.push_back(ws.variance[static_cast<std::size_t>(o.point)]);
+      }
+    Eigen::Vector2d mu, n;
+    if (static_cast<int>(used.size()) < c.min_points_per_cell || !fit_line(q, normals, variance, c, &mu, &n)) continue;
+    std::vector<Observation> kept;
+    for (std::size_t i = 0; i < used.size(); ++i)
+      if (std::abs(n.dot(q[i] - mu)) <= c.robust_scale * std::sqrt(variance[i])) kept.push_back(used[i]);
+    if (static_cast<int>(kept.size()) >= c.min_points_per_cell) out.push_back(std::move(kept));
   }
   return out;
 }
@@ -320,7 +357,7 @@ double graph_cost(const PoseGraph& graph, const std::vector<Pose2>& poses) {
 // The whole cost in chi-square units, the points going to the cells that `cells_by` makes.
 double total_cost(const PoseGraph& graph, const std::vector<const ScanPoints*>& scans, const std::vector<Pose2>& poses,
                   const ScanAdjustmentConfig& c, const Cells& cells_by) {
-  const RoundCells cells = linearise_cells(place_scans(scans, poses, c), poses, c, cells_by);
+  const RoundCells cells = linearise_cells(place_scans(scans, poses, c), poses, c, cells_by, true);
   return cells.robust_cost + graph_cost(graph, poses);
 }
 
@@ -363,9 +400,12 @@ ScanAdjustmentResult adjust_scans(const PoseGraph& graph, const std::vector<cons
   for (int round = 1; round <= config.max_rounds; ++round) {
     // The points go to cells afresh every reassociate_rounds rounds; between, the same
     // cells (a smooth cost the damped steps can descend).
-    if ((round - 1) % std::max(1, config.reassociate_rounds) == 0) association = associate(place_scans(scans, result.poses, config), config);
+    if ((round - 1) % std::max(1, config.reassociate_rounds) == 0) {
+      const std::vector<WorldScan> at = place_scans(scans, result.poses, config);
+      association = inliers_only(at, associate(at, config), config);
+    }
     const std::vector<WorldScan> world = place_scans(scans, result.poses, config);
-    const RoundCells cells = linearise_cells(world, result.poses, config, association);
+    const RoundCells cells = linearise_cells(world, result.poses, config, association, true);
     const double rms = cells.inliers > 0 ? std::sqrt(cells.inlier_sq_sum / static_cast<double>(cells.inliers)) : 0.0;
     if (round == 1) result.rms_first_m = rms;
     result.rms_last_m = rms, result.cells = static_cast<int>(cells.terms.size()), result.points = cells.points;

@@ -31,6 +31,8 @@ struct ScanAdjustmentConfig {
   int min_points_per_cell = 6;
   int max_frames_per_cell = 60;        ///< frames beyond this (spread over the observers) are left out of a cell
   double max_line_rms_m = 0.06;        ///< a cell whose points lie farther from their line (RMS) is no straight wall
+  double max_normal_rms_deg = 90.0;    ///< ... nor one whose points' normals turn from its line's by more (RMS; a trunk's arc)
+  double max_range_m = 1000.0;         ///< points farther from their frame are left out
   double point_sigma_m = 0.03;         ///< one point's distance to its line, 1 sigma (with no noise model)
   /// The laser's noise per point (0, 0: every point point_sigma_m): a point at range r sits
   /// range_noise along its ray and r bearing_noise across it, so its distance to a line of

@@ -66,6 +66,9 @@ int main(int argc, char** argv) {
     if (argc > 4) config.point_sigma_m = std::atof(argv[4]);
     if (const char* e = std::getenv("SA_RANGE")) config.point_range_noise_m = std::atof(e);
     if (const char* e = std::getenv("SA_BEARING")) config.point_bearing_noise_deg = std::atof(e);
+    if (const char* e = std::getenv("SA_NORMAL")) config.max_normal_rms_deg = std::atof(e);
+    if (const char* e = std::getenv("SA_RANGE_MAX")) config.max_range_m = std::atof(e);
+    if (const char* e = std::getenv("SA_LINE_RMS")) config.max_line_rms_m = std::atof(e);
     std::vector<const umbra::ScanPoints*> scans;
     std::vector<umbra::Pose2> est, truth;
     for (const auto& f : map.frames) {
@@ -105,6 +108,38 @@ int main(int argc, char** argv) {
                             umbra::wrap_angle(truth[k].heading + sc * smooth[k].z()));
       const double c = umbra::optimization::scan_cost(scans, p, all, &truth).sq_sum_m2;
       std::printf("  s %+5.2f  d chi2 %+10.1f\n", sc, (c - c0) / s2);
+    }
+    // The cost on the way from the map's poses (t = 0) to the truth's (t = 1), relative
+    // motion interpolated after the rigid fit of the map onto the truth, cells fixed.
+    {
+      // rigid fit est -> truth frame
+      Eigen::Vector2d ma = Eigen::Vector2d::Zero(), mb = Eigen::Vector2d::Zero();
+      for (std::size_t k = 0; k < truth.size(); ++k) ma += truth[k].translation(), mb += est[k].translation();
+      ma /= static_cast<double>(truth.size()), mb /= static_cast<double>(truth.size());
+      double sxx = 0, sxy = 0;
+      for (std::size_t k = 0; k < truth.size(); ++k) {
+        const Eigen::Vector2d u = est[k].translation() - mb, v = truth[k].translation() - ma;
+        sxx += u.dot(v), sxy += u.x() * v.y() - u.y() * v.x();
+      }
+      const double th = std::atan2(sxy, sxx);
+      const umbra::Pose2 shift = umbra::Pose2(ma.x(), ma.y(), th) * umbra::Pose2(-mb.x(), -mb.y(), 0.0).inverse().inverse();
+      std::vector<umbra::Pose2> fitted(est.size());
+      const Eigen::Rotation2Dd rot(th);
+      for (std::size_t k = 0; k < est.size(); ++k) {
+        const Eigen::Vector2d p = ma + rot * (est[k].translation() - mb);
+        fitted[k] = umbra::Pose2(p.x(), p.y(), umbra::wrap_angle(est[k].heading + th));
+      }
+      (void)shift;
+      for (int by = 0; by < 2; ++by) {
+        std::printf("cost from the map (t 0) to the truth (t 1), cells by the %s:", by ? "truth" : "map");
+        const double base = umbra::optimization::scan_cost(scans, fitted, config, by ? &truth : &fitted).robust_cost;
+        for (double t : {0.25, 0.5, 0.75, 1.0}) {
+          std::vector<umbra::Pose2> p(truth.size());
+          for (std::size_t k = 0; k < truth.size(); ++k) p[k] = umbra::interpolate(fitted[k], truth[k], t);
+          std::printf("  %.2f: %+.0f", t, umbra::optimization::scan_cost(scans, p, config, by ? &truth : &fitted).robust_cost - base);
+        }
+        std::printf("\n");
+      }
     }
     // The adjustment alone (no GPS, no odometry; first and last frame held) from the map's
     // poses and from the truth: the RMS position difference to the truth after a rigid fit.
