@@ -316,6 +316,59 @@ network:
     sigma_translation_m: 0.2
     # rotation sigma likewise [deg] ([0.001, 180.0])
     sigma_rotation_deg: 2.0
+  scan_adjustment:
+    # after the final solve, fit the map frames' scans to each other directly (lines per cell, all poses at once) (true | false)
+    enabled: false
+    # square cells, each holding one piece of wall ... [m] ([0.05, 100.0])
+    cell_size_m: 1.0
+    # ... per normal direction over 180 deg [bins] ([1.0, 180.0])
+    normal_bins: 8
+    # a cell fewer frames saw holds no line [frames] ([2.0, 1e+05])
+    min_frames_per_cell: 3
+    # ... nor one with fewer points [points] ([3.0, 1e+05])
+    min_points_per_cell: 6
+    # at most this many frames per cell, spread over those that saw it (0: all) [frames] ([0.0, 1e+05])
+    max_frames_per_cell: 60
+    # a cell whose points lie farther from their line (RMS) is no straight wall [m] ([0.0, 10.0])
+    max_line_rms_m: 0.06
+    # one point's distance to its line, 1 sigma [m] ([1e-04, 10.0])
+    point_sigma_m: 0.03
+    # the laser's range sigma per point (with point_bearing_noise_deg; both 0: every point point_sigma_m) [m] ([0.0, 1.0])
+    point_range_noise_m: 0.0
+    # the laser's bearing sigma per point [deg] ([0.0, 5.0])
+    point_bearing_noise_deg: 0.0
+    # Cauchy kernel on the point residuals [sigma] ([0.1, 1000.0])
+    robust_scale: 3.0
+    # rounds of linearisation and damped solve [count] ([1.0, 1000.0])
+    max_rounds: 5
+    # the points go to cells afresh every this many rounds [count] ([1.0, 1000.0])
+    reassociate_rounds: 5
+    # long lines: cells start this large and split in four while their points fit no line (0: fixed cells) [m] ([0.0, 1000.0])
+    max_cell_size_m: 0.0
+    # ... a cell is split when its points' RMS distance to their line exceeds this many of their own sigmas [sigma] ([0.5, 100.0])
+    split_rms_sigmas: 1.2
+    # a cell's points part into separate lines at gaps this wide along their normal [m] ([0.01, 100.0])
+    offset_gap_m: 0.5
+    # ... or when one of this many equal pieces along the line lies off it (0, 1: no such test) ... [pieces] ([0.0, 100.0])
+    split_pieces: 4
+    # ... by more than this many of its mean's standard errors ... [sigma] ([0.5, 100.0])
+    split_mean_sigmas: 3.0
+    # ... plus this [m] ([0.0, 1.0])
+    split_floor_m: 0.005
+    # each point's variance along its line's normal, not along its own noisy normal (true | false)
+    variance_from_line: false
+    # measure every return of each map frame (to the laser's max range) against the lines, not only the preprocessed points (true | false)
+    use_returns: false
+    # a return joins the nearest line within this many of its sigmas ... [sigma] ([0.5, 100.0])
+    return_gate_sigmas: 3.0
+    # ... and within this distance of the line's ends [m] ([0.0, 100.0])
+    line_margin_m: 1.0
+    # points and returns farther from their frame are left out [m] ([0.1, 1000.0])
+    max_range_m: 1000.0
+    # the registrations' share of their information in the adjustment (0: left out; the GPS and odometry stay) ([0.0, 1.0])
+    registration_weight: 0.0
+    # the odometry's share of its information in the adjustment (0: left out) ([0.0, 1.0])
+    odometry_weight: 1.0
 
 gps:
   # weakest GGA fix quality accepted (rtk_fixed | rtk_float | dgps | gps)

@@ -59,13 +59,17 @@ bool DriveReader::next_frame(mapping::KeyFrame* out) {
       drive_.last_s = any_time_ ? std::max(drive_.last_s, t) : t;
       any_time_ = true;
       if (!preprocess_) continue;
-      const scan::PreprocessResult pre = scan::preprocess(s->scan, drive_.mounting, config_.scan);
+      const auto& adjustment = config_.mapping.scan_adjustment;
+      scan::PreprocessConfig scan_config = config_.scan;
+      scan_config.keep_returns = adjustment.enabled && adjustment.use_returns;
+      scan::PreprocessResult pre = scan::preprocess(s->scan, drive_.mounting, scan_config);
       drive_.foliage_points += pre.points_foliage;
       drive_.poor_fit_points += pre.points_poor_fit;
       if (!selector_.accept(s->odometry, pre.points.size())) continue;
       drive_.preprocessed_points += pre.points.size();
       ++drive_.frame_count;
       *out = {s->scan.timestamp_s, s->odometry, pre.points, 0};
+      out->returns = std::move(pre.returns);
       return true;
     }
     const auto& f = std::get<pipeline::SyncedFix>(event);

@@ -316,8 +316,29 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
   p.add(k + "scan_adjustment.robust_scale", &a.robust_scale, {0.1, 1000.0}, "sigma", "Cauchy kernel on the point residuals");
   p.add(k + "scan_adjustment.max_rounds", &a.max_rounds, {1, 1000}, "count", "rounds of linearisation and damped solve");
   p.add(k + "scan_adjustment.reassociate_rounds", &a.reassociate_rounds, {1, 1000}, "count", "the points go to cells afresh every this many rounds");
+  p.add(k + "scan_adjustment.max_cell_size_m", &a.max_cell_size_m, {0.0, 1000.0}, "m",
+        "long lines: cells start this large and split in four while their points fit no line (0: fixed cells)");
+  p.add(k + "scan_adjustment.split_rms_sigmas", &a.split_rms_sigmas, {0.5, 100.0}, "sigma",
+        "... a cell is split when its points' RMS distance to their line exceeds this many of their own sigmas");
+  p.add(k + "scan_adjustment.offset_gap_m", &a.offset_gap_m, {0.01, 100.0}, "m",
+        "a cell's points part into separate lines at gaps this wide along their normal");
+  p.add(k + "scan_adjustment.split_pieces", &a.split_pieces, {0, 100}, "pieces",
+        "... or when one of this many equal pieces along the line lies off it (0, 1: no such test) ...");
+  p.add(k + "scan_adjustment.split_mean_sigmas", &a.split_mean_sigmas, {0.5, 100.0}, "sigma",
+        "... by more than this many of its mean's standard errors ...");
+  p.add(k + "scan_adjustment.split_floor_m", &a.split_floor_m, {0.0, 1.0}, "m", "... plus this");
+  p.add(k + "scan_adjustment.variance_from_line", &a.variance_from_line,
+        "each point's variance along its line's normal, not along its own noisy normal");
+  p.add(k + "scan_adjustment.use_returns", &a.use_returns,
+        "measure every return of each map frame (to the laser's max range) against the lines, not only the preprocessed points");
+  p.add(k + "scan_adjustment.return_gate_sigmas", &a.return_gate_sigmas, {0.5, 100.0}, "sigma",
+        "a return joins the nearest line within this many of its sigmas ...");
+  p.add(k + "scan_adjustment.line_margin_m", &a.line_margin_m, {0.0, 100.0}, "m", "... and within this distance of the line's ends");
+  p.add(k + "scan_adjustment.max_range_m", &a.max_range_m, {0.1, 1000.0}, "m", "points and returns farther from their frame are left out");
   p.add(k + "scan_adjustment.registration_weight", &c.scan_adjustment_registration_weight, {0.0, 1.0}, "",
         "the registrations' share of their information in the adjustment (0: left out; the GPS and odometry stay)");
+  p.add(k + "scan_adjustment.odometry_weight", &c.scan_adjustment_odometry_weight, {0.0, 1.0}, "",
+        "the odometry's share of its information in the adjustment (0: left out)");
 }
 
 }  // namespace umbra::config

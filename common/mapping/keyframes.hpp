@@ -2,7 +2,9 @@
 // Yang et al. 2011, section 3.3: map frames M_i = {X_i, S_i}. A new frame is taken
 // after a set travel or turn (the paper records a scan about every metre), holding the
 // odometry pose, its timestamp and the preprocessed scan.
+#include <Eigen/Core>
 #include <cstddef>
+#include <vector>
 
 #include "core/pose2.hpp"
 #include "core/scan_points.hpp"
@@ -16,6 +18,9 @@ struct KeyFrame {
   /// Which drive (0-based, the mapper's --log order) the frame came from. A map of several
   /// drives holds each drive's frames together, in time order within the drive.
   int drive = 0;
+  /// Every return of the scan (robot frame), kept only when the scan adjustment measures
+  /// them (optimization::ScanAdjustmentConfig::use_returns); empty otherwise.
+  std::vector<Eigen::Vector2d> returns = {};
 };
 
 struct FrameSelectionConfig {

@@ -64,6 +64,8 @@ struct MappingConfig {
   /// at registration_weight (0: left out: the scans carry what they summarised).
   optimization::ScanAdjustmentConfig scan_adjustment;
   double scan_adjustment_registration_weight = 0.0;
+  /// ... and the odometry at this share of its information (0: left out).
+  double scan_adjustment_odometry_weight = 1.0;
 };
 
 /// Frames one at a time, in build_map's order (drives 0, 1, ... in turn, each drive's

@@ -211,7 +211,9 @@ optimization::PoseGraph Builder::final_graph(double registration_weight, std::ve
   for (const auto& l : network_.links()) {
     const bool registration = l.kind != NetworkEdge::Kind::kOdometry;
     if (registration && !(registration_weight > 0.0)) continue;
-    const double scale = registration ? registration_scale_ / registration_weight : odometry_scale_;
+    const double odometry_weight = config_.scan_adjustment_odometry_weight;
+    if (!registration && !(odometry_weight > 0.0)) continue;
+    const double scale = registration ? registration_scale_ / registration_weight : odometry_scale_ / odometry_weight;
     graph.add_relative(l.from, l.to, l.measurement, scale * l.covariance);
   }
   add_gps_constraints(network_.frames(), gps_, config_.gps, static_cast<std::size_t>(n), &graph);
@@ -226,9 +228,14 @@ void Builder::adjust_scans() {
   std::vector<bool> fixed;
   const optimization::PoseGraph graph = final_graph(config_.scan_adjustment_registration_weight, &fixed);
   std::vector<const ScanPoints*> scans(static_cast<std::size_t>(network_.size()), nullptr);
+  std::vector<const std::vector<Eigen::Vector2d>*> returns(scans.size(), nullptr);
   for (int k = 0; k < network_.size(); ++k)
-    if (role(k) != Role::kGhost && !network_.frame(k).scan.empty()) scans[static_cast<std::size_t>(k)] = &network_.frame(k).scan;
-  result_.scan_adjustment = optimization::adjust_scans(graph, scans, fixed, config_.scan_adjustment, working_optimizer(true));
+    if (role(k) != Role::kGhost && !network_.frame(k).scan.empty()) {
+      scans[static_cast<std::size_t>(k)] = &network_.frame(k).scan;
+      returns[static_cast<std::size_t>(k)] = &network_.frame(k).returns;
+    }
+  result_.scan_adjustment =
+      optimization::adjust_scans(graph, scans, fixed, config_.scan_adjustment, working_optimizer(true), returns);
   if (!result_.scan_adjustment.ok) return;
   for (int k = 0; k < network_.size(); ++k) network_.pose(k) = result_.scan_adjustment.poses[static_cast<std::size_t>(k)];
   if (result_.final_solve.poses.size() == result_.scan_adjustment.poses.size())

@@ -30,6 +30,8 @@ struct Observation {
 struct WorldScan {
   std::vector<Eigen::Vector2d> points, normals;
   std::vector<double> variance;  // of the point's distance to its line along its normal, m^2
+  std::vector<Eigen::Vector2d> local;  // the points in the robot frame
+  Pose2 pose;
 };
 
 // The point-noise variance along the normal (ScanAdjustmentConfig::point_range_noise_m).
@@ -82,11 +84,13 @@ std::vector<WorldScan> place_scans(const std::vector<const ScanPoints*>& scans, 
     if (!scans[k]) continue;
     const ScanPoints& s = *scans[k];
     out[k].points.reserve(s.size()), out[k].normals.reserve(s.size());
+    out[k].pose = poses[k];
     for (std::size_t i = 0; i < s.size(); ++i) {
       if (s.points[i].squaredNorm() > c.max_range_m * c.max_range_m) continue;
       out[k].points.push_back(poses[k].transform(s.points[i]));
       out[k].normals.push_back(poses[k].rotate(s.normals[i]));
       out[k].variance.push_back(point_variance(s.points[i], s.normals[i], c));
+      out[k].local.push_back(s.points[i]);
     }
   }
   return out;
@@ -118,9 +122,21 @@ std::vector<int> kept_frames(const std::vector<Observation>& obs, int max_frames
 }
 
 // The cell's line by principal axes; false when the cell holds no straight piece of wall.
+// The fixed-size cells' straightness test (max_line_rms_m); long lines and returns are
+// tested by their residuals in their own sigmas when the cells are made instead.
+bool rms_test(const ScanAdjustmentConfig& c) { return !(c.max_cell_size_m > c.cell_size_m) && !c.use_returns; }
+
+// The mean of the points' squared distances to the line (mu, n) in their own variances.
+double mean_chi2(const std::vector<Eigen::Vector2d>& q, const std::vector<double>& variance, const Eigen::Vector2d& mu,
+                 const Eigen::Vector2d& n) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < q.size(); ++i) sum += std::pow(n.dot(q[i] - mu), 2) / variance[i];
+  return q.empty() ? 0.0 : sum / static_cast<double>(q.size());
+}
+
 bool fit_line(const std::vector<Eigen::Vector2d>& q, const std::vector<Eigen::Vector2d>& normals,
               const std::vector<double>& variance, const ScanAdjustmentConfig& c, Eigen::Vector2d* centroid,
-              Eigen::Vector2d* normal) {
+              Eigen::Vector2d* normal, bool check_rms = true) {
   Eigen::Vector2d mean = Eigen::Vector2d::Zero(), nsum = Eigen::Vector2d::Zero();
   double wsum = 0.0;
   for (std::size_t i = 0; i < q.size(); ++i) mean += q[i] / variance[i], wsum += 1.0 / variance[i];
@@ -130,7 +146,7 @@ bool fit_line(const std::vector<Eigen::Vector2d>& q, const std::vector<Eigen::Ve
   scatter /= wsum;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(scatter);
   if (eig.info() != Eigen::Success) return false;
-  if (std::sqrt(std::max(0.0, eig.eigenvalues()(0))) > c.max_line_rms_m) return false;
+  if (check_rms && std::sqrt(std::max(0.0, eig.eigenvalues()(0))) > c.max_line_rms_m) return false;
   if (std::sqrt(std::max(0.0, eig.eigenvalues()(1))) < 2.0 * c.point_sigma_m) return false;  // a spot, no line
   Eigen::Vector2d n = eig.eigenvectors().col(0);
   for (const auto& m : normals) nsum += m;
@@ -146,6 +162,20 @@ bool fit_line(const std::vector<Eigen::Vector2d>& q, const std::vector<Eigen::Ve
 }
 
 using Cells = std::vector<std::vector<Observation>>;
+
+// ScanAdjustmentConfig::variance_from_line: the points' variances along the fitted line's
+// normal `n` instead of their own (noisy) normals', and the line fitted again with them.
+bool refit_by_line(const std::vector<WorldScan>& world, const std::vector<Observation>& used,
+                   const std::vector<Eigen::Vector2d>& q, const std::vector<Eigen::Vector2d>& normals,
+                   std::vector<double>* variance, const ScanAdjustmentConfig& c, Eigen::Vector2d* mu, Eigen::Vector2d* n,
+                   bool check_rms) {
+  if (!c.variance_from_line) return true;
+  for (std::size_t i = 0; i < used.size(); ++i) {
+    const WorldScan& ws = world[static_cast<std::size_t>(used[i].frame)];
+    (*variance)[i] = point_variance(ws.local[static_cast<std::size_t>(used[i].point)], ws.pose.inverse().rotate(*n), c);
+  }
+  return fit_line(q, normals, *variance, c, mu, n, check_rms);
+}
 
 RoundCells linearise_cells(const std::vector<WorldScan>& world, const std::vector<Pose2>& poses,
                            const ScanAdjustmentConfig& c, const Cells& cells, bool plain = false) {
@@ -166,7 +196,9 @@ RoundCells linearise_cells(const std::vector<WorldScan>& world, const std::vecto
       }
     if (static_cast<int>(used.size()) < c.min_points_per_cell) continue;
     Eigen::Vector2d mu, n;
-    if (!fit_line(q, normals, variance, c, &mu, &n)) continue;
+    if (!fit_line(q, normals, variance, c, &mu, &n, rms_test(c)) ||
+        !refit_by_line(world, used, q, normals, &variance, c, &mu, &n, rms_test(c)))
+      continue;
     const Eigen::Vector2d t = perp(n);
     LineTerm term;
     term.frames = frames;
@@ -219,12 +251,223 @@ Cells inliers_only(const std::vector<WorldScan>& world, const Cells& cells, cons
         variance.push_back(ws.variance[static_cast<std::size_t>(o.point)]);
       }
     Eigen::Vector2d mu, n;
-    if (static_cast<int>(used.size()) < c.min_points_per_cell || !fit_line(q, normals, variance, c, &mu, &n)) continue;
+    if (static_cast<int>(used.size()) < c.min_points_per_cell || !fit_line(q, normals, variance, c, &mu, &n, rms_test(c)) ||
+        !refit_by_line(world, used, q, normals, &variance, c, &mu, &n, rms_test(c)))
+      continue;
     std::vector<Observation> kept;
     for (std::size_t i = 0; i < used.size(); ++i)
       if (std::abs(n.dot(q[i] - mu)) <= c.robust_scale * std::sqrt(variance[i])) kept.push_back(used[i]);
     if (static_cast<int>(kept.size()) >= c.min_points_per_cell) out.push_back(std::move(kept));
   }
+  return out;
+}
+
+// ---- Long lines: adaptive cells (ScanAdjustmentConfig::max_cell_size_m) ----
+
+struct CellPoints {
+  std::vector<Eigen::Vector2d> q, normals;
+  std::vector<double> variance;
+};
+
+CellPoints gather(const std::vector<WorldScan>& world, const std::vector<Observation>& obs) {
+  CellPoints p;
+  for (const auto& o : obs) {
+    const WorldScan& ws = world[static_cast<std::size_t>(o.frame)];
+    p.q.push_back(ws.points[static_cast<std::size_t>(o.point)]);
+    p.normals.push_back(ws.normals[static_cast<std::size_t>(o.point)]);
+    p.variance.push_back(ws.variance[static_cast<std::size_t>(o.point)]);
+  }
+  return p;
+}
+
+int distinct_frames(const std::vector<Observation>& obs) {
+  int count = 0;
+  for (std::size_t i = 0; i < obs.size(); ++i) count += (i == 0 || obs[i].frame != obs[i - 1].frame) ? 1 : 0;
+  return count;
+}
+
+bool by_frame(const Observation& a, const Observation& b) { return a.frame != b.frame ? a.frame < b.frame : a.point < b.point; }
+
+// The points parted at gaps wider than offset_gap_m along their mean normal (the principal
+// axis of the normals, a direction modulo pi); each part in frame order.
+std::vector<std::vector<Observation>> part_by_offset(const std::vector<WorldScan>& world, const std::vector<Observation>& obs,
+                                                     const ScanAdjustmentConfig& c) {
+  const CellPoints p = gather(world, obs);
+  Eigen::Matrix2d nn = Eigen::Matrix2d::Zero();
+  for (const auto& m : p.normals) nn += m * m.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(nn);
+  const Eigen::Vector2d axis = eig.eigenvectors().col(1);
+  std::vector<std::pair<double, std::size_t>> offset(obs.size());
+  for (std::size_t i = 0; i < obs.size(); ++i) offset[i] = {axis.dot(p.q[i]), i};
+  std::sort(offset.begin(), offset.end());
+  std::vector<std::vector<Observation>> parts(1);
+  for (std::size_t i = 0; i < offset.size(); ++i) {
+    if (i > 0 && offset[i].first - offset[i - 1].first > c.offset_gap_m) parts.emplace_back();
+    parts.back().push_back(obs[offset[i].second]);
+  }
+  for (auto& part : parts) std::sort(part.begin(), part.end(), by_frame);
+  return parts;
+}
+
+// Lack of fit: the line's points cut into `pieces` of equal length along it, a piece whose
+// mean distance to the line (weights 1 / variance) is more than `sigmas` of its own
+// standard error (plus floor_m) off the line says the points bend or step.
+bool lacks_fit(const CellPoints& p, const Eigen::Vector2d& mu, const Eigen::Vector2d& n, int pieces, double sigmas,
+               double floor_m) {
+  if (pieces < 2) return false;
+  const Eigen::Vector2d t = perp(n);
+  double t0 = 1e300, t1 = -1e300;
+  for (const auto& q : p.q) t0 = std::min(t0, t.dot(q - mu)), t1 = std::max(t1, t.dot(q - mu));
+  if (!(t1 > t0)) return false;
+  std::vector<double> sum(static_cast<std::size_t>(pieces), 0.0), weight(static_cast<std::size_t>(pieces), 0.0);
+  for (std::size_t i = 0; i < p.q.size(); ++i) {
+    const auto b = static_cast<std::size_t>(std::min(pieces - 1, static_cast<int>((t.dot(p.q[i] - mu) - t0) / (t1 - t0) * pieces)));
+    sum[b] += n.dot(p.q[i] - mu) / p.variance[i], weight[b] += 1.0 / p.variance[i];
+  }
+  for (std::size_t b = 0; b < sum.size(); ++b)
+    if (weight[b] > 0.0 && std::abs(sum[b] / weight[b]) > sigmas / std::sqrt(weight[b]) + floor_m) return true;
+  return false;
+}
+
+// One cell (lower-left `corner`, side `size`) of one normal bin: each part of its points
+// that fits one line within the noise is a line; the others are split into four.
+void split_cell(const std::vector<WorldScan>& world, const std::vector<Observation>& obs, const Eigen::Vector2d& corner,
+                double size, const ScanAdjustmentConfig& c, Cells* out) {
+  if (static_cast<int>(obs.size()) < c.min_points_per_cell || distinct_frames(obs) < c.min_frames_per_cell) return;
+  for (auto& part : part_by_offset(world, obs, c)) {
+    if (static_cast<int>(part.size()) < c.min_points_per_cell || distinct_frames(part) < c.min_frames_per_cell) continue;
+    CellPoints p = gather(world, part);
+    Eigen::Vector2d mu, n;
+    const bool line = fit_line(p.q, p.normals, p.variance, c, &mu, &n, false) &&
+                      refit_by_line(world, part, p.q, p.normals, &p.variance, c, &mu, &n, false);
+    if (line && mean_chi2(p.q, p.variance, mu, n) <= c.split_rms_sigmas * c.split_rms_sigmas &&
+        !lacks_fit(p, mu, n, c.split_pieces, c.split_mean_sigmas, c.split_floor_m)) {
+      out->push_back(std::move(part));
+      continue;
+    }
+    const double half = 0.5 * size;
+    if (half < c.cell_size_m * (1.0 - 1e-9)) continue;  // the smallest cell, and still no line
+    std::vector<Observation> quarter[4];
+    for (std::size_t i = 0; i < part.size(); ++i) {
+      const int ix = p.q[i].x() - corner.x() >= half ? 1 : 0, iy = p.q[i].y() - corner.y() >= half ? 1 : 0;
+      quarter[2 * iy + ix].push_back(part[i]);
+    }
+    for (int k = 0; k < 4; ++k)
+      split_cell(world, quarter[k], corner + half * Eigen::Vector2d(k % 2, k / 2), half, c, out);
+  }
+}
+
+Cells adaptive_cells(const std::vector<WorldScan>& world, const ScanAdjustmentConfig& c) {
+  ScanAdjustmentConfig root = c;
+  root.cell_size_m = c.max_cell_size_m;
+  std::unordered_map<std::uint64_t, int> index;
+  Cells roots;
+  std::vector<Eigen::Vector2d> corners;
+  for (std::size_t k = 0; k < world.size(); ++k)
+    for (std::size_t i = 0; i < world[k].points.size(); ++i) {
+      const Eigen::Vector2d& q = world[k].points[i];
+      const auto [it, added] = index.emplace(cell_key(q, world[k].normals[i], root), static_cast<int>(roots.size()));
+      if (added) {
+        roots.emplace_back();
+        corners.emplace_back(std::floor(q.x() / c.max_cell_size_m) * c.max_cell_size_m,
+                             std::floor(q.y() / c.max_cell_size_m) * c.max_cell_size_m);
+      }
+      roots[static_cast<std::size_t>(it->second)].push_back({static_cast<int>(k), static_cast<int>(i)});
+    }
+  Cells out;
+  for (std::size_t r = 0; r < roots.size(); ++r) split_cell(world, roots[r], corners[r], c.max_cell_size_m, c, &out);
+  return out;
+}
+
+// The cells the points make: fixed or adaptive.
+Cells make_cells(const std::vector<WorldScan>& world, const ScanAdjustmentConfig& c) {
+  return c.max_cell_size_m > c.cell_size_m ? adaptive_cells(world, c) : associate(world, c);
+}
+
+// ---- Far returns (ScanAdjustmentConfig::use_returns) ----
+
+struct Line {
+  Eigen::Vector2d mu, n;
+  double t0 = 0.0, t1 = 0.0;  // extent along perp(n) about mu
+};
+
+std::vector<Line> cell_lines(const std::vector<WorldScan>& world, const Cells& cells, const ScanAdjustmentConfig& c) {
+  std::vector<Line> lines;
+  for (const auto& obs : cells) {
+    CellPoints p = gather(world, obs);
+    Line l;
+    if (!fit_line(p.q, p.normals, p.variance, c, &l.mu, &l.n, false) ||
+        !refit_by_line(world, obs, p.q, p.normals, &p.variance, c, &l.mu, &l.n, false))
+      continue;
+    l.t0 = 1e300, l.t1 = -1e300;
+    for (const auto& q : p.q) l.t0 = std::min(l.t0, perp(l.n).dot(q - l.mu)), l.t1 = std::max(l.t1, perp(l.n).dot(q - l.mu));
+    lines.push_back(l);
+  }
+  return lines;
+}
+
+struct ReturnAssociation {
+  std::vector<ScanPoints> scans;  // per frame: the returns joined to a line, each with its line's normal (robot frame)
+  Cells cells;
+  long used = 0;
+};
+
+std::uint64_t grid_key(const Eigen::Vector2d& q, double size) {
+  const auto ix = static_cast<std::int64_t>(std::floor(q.x() / size)), iy = static_cast<std::int64_t>(std::floor(q.y() / size));
+  return (static_cast<std::uint64_t>(ix & 0xFFFFFFFF) << 32) | static_cast<std::uint64_t>(iy & 0xFFFFFFFF);
+}
+
+// Each return to the line nearest in its own sigma, within return_gate_sigmas and within
+// line_margin_m of the line's ends.
+ReturnAssociation associate_returns(const std::vector<Line>& lines, const std::vector<const ScanPoints*>& scans,
+                                    const std::vector<const std::vector<Eigen::Vector2d>*>& returns,
+                                    const std::vector<Pose2>& poses, const ScanAdjustmentConfig& c) {
+  constexpr double kGrid = 2.0;  // m; a return looks at the lines through its cell and the 8 around it
+  std::unordered_map<std::uint64_t, std::vector<int>> grid;
+  for (std::size_t l = 0; l < lines.size(); ++l) {
+    const Line& line = lines[l];
+    for (double t = line.t0 - c.line_margin_m; t <= line.t1 + c.line_margin_m + 0.25 * kGrid; t += 0.25 * kGrid) {
+      auto& ids = grid[grid_key(line.mu + std::min(t, line.t1 + c.line_margin_m) * perp(line.n), kGrid)];
+      if (ids.empty() || ids.back() != static_cast<int>(l)) ids.push_back(static_cast<int>(l));
+    }
+  }
+  ReturnAssociation out;
+  out.scans.resize(poses.size());
+  std::vector<std::vector<Observation>> members(lines.size());
+  std::vector<int> candidates;
+  for (std::size_t k = 0; k < poses.size() && k < scans.size(); ++k) {
+    const std::vector<Eigen::Vector2d>* own = k < returns.size() ? returns[k] : nullptr;
+    const std::vector<Eigen::Vector2d>* pts = own && !own->empty() ? own : (scans[k] ? &scans[k]->points : nullptr);
+    if (!pts) continue;
+    for (const auto& p : *pts) {
+      if (p.squaredNorm() > c.max_range_m * c.max_range_m) continue;
+      const Eigen::Vector2d q = poses[k].transform(p);
+      candidates.clear();
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy) {
+          const auto it = grid.find(grid_key(q + kGrid * Eigen::Vector2d(dx, dy), kGrid));
+          if (it != grid.end()) candidates.insert(candidates.end(), it->second.begin(), it->second.end());
+        }
+      int best = -1;
+      double best_u2 = c.return_gate_sigmas * c.return_gate_sigmas, best_var = 0.0;
+      for (int l : candidates) {
+        const Line& line = lines[static_cast<std::size_t>(l)];
+        const double t = perp(line.n).dot(q - line.mu);
+        if (t < line.t0 - c.line_margin_m || t > line.t1 + c.line_margin_m) continue;
+        const double var = point_variance(p, poses[k].inverse().rotate(line.n), c);
+        const double u2 = std::pow(line.n.dot(q - line.mu), 2) / var;
+        if (u2 < best_u2) best = l, best_u2 = u2, best_var = var;
+      }
+      if (best < 0 || !(best_var > 0.0)) continue;
+      ScanPoints& s = out.scans[k];
+      members[static_cast<std::size_t>(best)].push_back({static_cast<int>(k), static_cast<int>(s.size())});
+      s.points.push_back(p);
+      s.normals.push_back(poses[k].inverse().rotate(lines[static_cast<std::size_t>(best)].n));
+      ++out.used;
+    }
+  }
+  for (auto& m : members)
+    if (static_cast<int>(m.size()) >= c.min_points_per_cell) out.cells.push_back(std::move(m));
   return out;
 }
 
@@ -367,7 +610,7 @@ ScanCost scan_cost(const std::vector<const ScanPoints*>& scans, const std::vecto
                    const ScanAdjustmentConfig& config, const std::vector<Pose2>* cells_at) {
   const std::vector<WorldScan> world = place_scans(scans, poses, config);
   const RoundCells cells =
-      linearise_cells(world, poses, config, associate(cells_at ? place_scans(scans, *cells_at, config) : world, config));
+      linearise_cells(world, poses, config, make_cells(cells_at ? place_scans(scans, *cells_at, config) : world, config));
   ScanCost out;
   out.cells = static_cast<int>(cells.terms.size());
   out.points = cells.points;
@@ -379,7 +622,8 @@ ScanCost scan_cost(const std::vector<const ScanPoints*>& scans, const std::vecto
 
 ScanAdjustmentResult adjust_scans(const PoseGraph& graph, const std::vector<const ScanPoints*>& scans,
                                   const std::vector<bool>& fixed, const ScanAdjustmentConfig& config,
-                                  const OptimizerConfig& solver) {
+                                  const OptimizerConfig& solver,
+                                  const std::vector<const std::vector<Eigen::Vector2d>*>& returns) {
   ScanAdjustmentResult result;
   result.poses = graph.initial_poses;
   const std::string bad = validate(graph);
@@ -397,14 +641,30 @@ ScanAdjustmentResult adjust_scans(const PoseGraph& graph, const std::vector<cons
   options.ordering = solver.ordering;
   double lambda = 1e-4;
   Cells association;
+  // The points the residuals measure: the preprocessed ones, or (use_returns) the returns
+  // joined to the lines the preprocessed points make.
+  std::vector<const ScanPoints*> measured = scans;
+  std::vector<ScanPoints> joined;
   for (int round = 1; round <= config.max_rounds; ++round) {
     // The points go to cells afresh every reassociate_rounds rounds; between, the same
     // cells (a smooth cost the damped steps can descend).
     if ((round - 1) % std::max(1, config.reassociate_rounds) == 0) {
       const std::vector<WorldScan> at = place_scans(scans, result.poses, config);
-      association = inliers_only(at, associate(at, config), config);
+      association = inliers_only(at, make_cells(at, config), config);
+      const std::vector<Line> lines = cell_lines(at, association, config);
+      double length = 0.0;
+      for (const auto& l : lines) length += l.t1 - l.t0;
+      result.mean_line_length_m = lines.empty() ? 0.0 : length / static_cast<double>(lines.size());
+      if (config.use_returns) {
+        ReturnAssociation ra = associate_returns(lines, scans, returns, result.poses, config);
+        joined = std::move(ra.scans);
+        measured.assign(joined.size(), nullptr);
+        for (std::size_t k = 0; k < joined.size(); ++k) measured[k] = &joined[k];
+        association = inliers_only(place_scans(measured, result.poses, config), ra.cells, config);
+        result.returns_used = ra.used;
+      }
     }
-    const std::vector<WorldScan> world = place_scans(scans, result.poses, config);
+    const std::vector<WorldScan> world = place_scans(measured, result.poses, config);
     const RoundCells cells = linearise_cells(world, result.poses, config, association, true);
     const double rms = cells.inliers > 0 ? std::sqrt(cells.inlier_sq_sum / static_cast<double>(cells.inliers)) : 0.0;
     if (round == 1) result.rms_first_m = rms;
@@ -412,7 +672,7 @@ ScanAdjustmentResult adjust_scans(const PoseGraph& graph, const std::vector<cons
     ReducedSystem system(graph, cells, block_of_node, blocks);
     system.add_graph(result.poses);
     if (!system.add_cells(cells)) return result.message = "internal: a line's frame pair is not in the pattern", result;
-    const double cost = total_cost(graph, scans, result.poses, config, association);
+    const double cost = total_cost(graph, measured, result.poses, config, association);
     // Levenberg-Marquardt: a step is taken only when it lowers the cost (same cells).
     bool stepped = false;
     double step_t = 0.0, step_h = 0.0;
@@ -433,7 +693,7 @@ ScanAdjustmentResult adjust_scans(const PoseGraph& graph, const std::vector<cons
         step_t = std::max(step_t, std::hypot(d.x(), d.y())), step_h = std::max(step_h, std::abs(d.z()));
         next[static_cast<std::size_t>(k)] = apply_update(next[static_cast<std::size_t>(k)], d);
       }
-      if (total_cost(graph, scans, next, config, association) < cost) result.poses = std::move(next), stepped = true;
+      if (total_cost(graph, measured, next, config, association) < cost) result.poses = std::move(next), stepped = true;
     }
     lambda = std::max(1e-8, lambda / 30.0);  // the last attempt multiplied it once more
     result.rounds = round, result.max_step_m = stepped ? step_t : 0.0;

@@ -45,6 +45,31 @@ struct ScanAdjustmentConfig {
   int reassociate_rounds = 5;          ///< the points go to cells afresh every this many rounds
   double convergence_translation_m = 1e-4;
   double convergence_heading_rad = 1e-5;
+  /// Long lines (BALM's adaptive voxelisation): with max_cell_size_m > cell_size_m the
+  /// cells start this large (per normal bin) and a cell whose points, placed by the current
+  /// poses, do not fit one line within their noise (RMS of the residuals in their own sigmas
+  /// above split_rms_sigmas) is split into four, down to cell_size_m. Within a cell the
+  /// points are first parted at gaps wider than offset_gap_m along the line's normal (the
+  /// two walls of a street share a normal bin). 0: fixed cells of cell_size_m.
+  double max_cell_size_m = 0.0;
+  double split_rms_sigmas = 1.2;
+  double offset_gap_m = 0.5;
+  /// ... and split when one of split_pieces equal pieces along its line lies off the line:
+  /// its points' weighted mean distance above split_mean_sigmas of its standard error plus
+  /// split_floor_m (a bend or a step the RMS test misses when far, noisy points dilute it).
+  int split_pieces = 4;
+  double split_mean_sigmas = 3.0;
+  double split_floor_m = 0.005;
+  /// Each point's variance along its line's normal (refitted once) instead of along its own
+  /// normal, whose noise would weigh it by its own error.
+  bool variance_from_line = false;
+  /// Far returns: every return of each frame (adjust_scans' `returns`) is measured against
+  /// the lines the preprocessed points make, when within return_gate_sigmas of one (its
+  /// variance along that line's normal by the noise model) and within line_margin_m of the
+  /// line's ends. The preprocessed points then only make the lines.
+  bool use_returns = false;
+  double return_gate_sigmas = 3.0;
+  double line_margin_m = 1.0;
 };
 
 struct ScanAdjustmentResult {
@@ -58,6 +83,8 @@ struct ScanAdjustmentResult {
   double rms_first_m = 0.0;  ///< RMS point-to-line residual (inliers of the kernel) in the first round
   double rms_last_m = 0.0;   ///< ... and in the last
   double max_step_m = 0.0;   ///< largest translation of a pose in the last round
+  double mean_line_length_m = 0.0;  ///< mean extent of the lines along themselves, last association
+  long returns_used = 0;            ///< returns joined to a line at the last association (use_returns)
 };
 
 /// The scans' joint cost at `poses` (each cell's line fitted to its points by principal
@@ -79,8 +106,11 @@ ScanCost scan_cost(const std::vector<const ScanPoints*>& scans, const std::vecto
 /// (`scans[k]`: frame k's points and unit normals in its robot frame; nullptr or empty
 /// for none) agree with each other and with the graph's constraints. Nodes in `fixed` (or
 /// node 0 when the graph has no absolute constraint) are held.
+/// `returns[k]` (use_returns): all of frame k's returns in its robot frame (nullptr or
+/// empty: its preprocessed points stand in).
 ScanAdjustmentResult adjust_scans(const PoseGraph& graph, const std::vector<const ScanPoints*>& scans,
                                   const std::vector<bool>& fixed, const ScanAdjustmentConfig& config,
-                                  const OptimizerConfig& solver = {});
+                                  const OptimizerConfig& solver = {},
+                                  const std::vector<const std::vector<Eigen::Vector2d>*>& returns = {});
 
 }  // namespace umbra::optimization

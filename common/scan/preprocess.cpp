@@ -1,5 +1,8 @@
 #include "scan/preprocess.hpp"
 
+#include <algorithm>
+#include <cstddef>
+
 namespace umbra::scan {
 
 PreprocessResult preprocess(const LaserScan& scan, const SensorMounting& mounting, const PreprocessConfig& config) {
@@ -16,8 +19,10 @@ PreprocessResult preprocess(const LaserScan& scan, const SensorMounting& mountin
   const double min_spacing2 = config.min_point_spacing_m * config.min_point_spacing_m;
   out.points.points.reserve(projected.points.size());
   out.points.normals.reserve(projected.points.size());
+  std::vector<char> foliage(config.keep_returns ? projected.points.size() : 0, 0);
   for (const Cluster& c : clustering.clusters) {
     if (is_foliage(cluster_shape(projected, c, normals, config.foliage), config.foliage)) {
+      if (config.keep_returns) std::fill(foliage.begin() + static_cast<std::ptrdiff_t>(c.begin), foliage.begin() + static_cast<std::ptrdiff_t>(c.end), 1);
       ++out.clusters_foliage;
       out.points_foliage += c.size();
       continue;
@@ -43,6 +48,9 @@ PreprocessResult preprocess(const LaserScan& scan, const SensorMounting& mountin
       ++out.clusters_kept;
     }
   }
+  if (config.keep_returns)
+    for (std::size_t k = 0; k < projected.points.size(); ++k)
+      if (!foliage[k]) out.returns.push_back(projected.points[k]);
   return out;
 }
 

@@ -21,6 +21,8 @@ struct PreprocessConfig {
   FoliageConfig foliage;
   /// Thin each cluster so consecutive kept points are at least this far apart (0 = keep all).
   double min_point_spacing_m = 0.0;
+  /// Fill PreprocessResult::returns (not a configuration key: set by the programs that need it).
+  bool keep_returns = false;
 };
 
 struct PreprocessResult {
@@ -36,6 +38,9 @@ struct PreprocessResult {
   std::size_t points_thinned = 0;
   /// Per kept cluster: [first, last) index range into points.
   std::vector<Cluster> clusters;
+  /// With PreprocessConfig::keep_returns: every return (robot frame) but those of foliage
+  /// clusters, with the small clusters' and the poorly fitted points (no normals).
+  std::vector<Eigen::Vector2d> returns = {};
 };
 
 PreprocessResult preprocess(const LaserScan& scan, const SensorMounting& mounting, const PreprocessConfig& config);

@@ -26,14 +26,15 @@ std::vector<Segment> corridor() {
   return w;
 }
 
-// The scan at `pose`: 181 beams over 180 deg to 30 m, range noise `sigma`; normals exact.
-ScanPoints scan_at(const Pose2& pose, const std::vector<Segment>& world, double sigma, std::mt19937* rng) {
+// The scan at `pose`: 181 beams over 180 deg to max_range_m, range noise `sigma`; normals exact.
+ScanPoints scan_at(const Pose2& pose, const std::vector<Segment>& world, double sigma, std::mt19937* rng,
+                   double max_range_m = 30.0) {
   std::normal_distribution<double> noise(0.0, sigma);
   ScanPoints s;
   for (int i = 0; i <= 180; ++i) {
     const double bearing = deg_to_rad(-90.0 + i);
     const Eigen::Vector2d d(std::cos(pose.heading + bearing), std::sin(pose.heading + bearing));
-    double best = 30.0;
+    double best = max_range_m;
     Eigen::Vector2d normal = Eigen::Vector2d::Zero();
     for (const auto& w : world) {
       const Eigen::Vector2d e = w.b - w.a;
@@ -48,7 +49,7 @@ ScanPoints scan_at(const Pose2& pose, const std::vector<Segment>& world, double 
         if (normal.dot(d) > 0) normal = -normal;
       }
     }
-    if (best >= 30.0) continue;
+    if (best >= max_range_m) continue;
     const double r = best + noise(*rng);
     s.points.push_back(pose.inverse().transform(pose.translation() + r * d));
     s.normals.push_back(pose.inverse().rotate(normal));
@@ -90,6 +91,105 @@ TEST(ScanAdjustment, StraightensABentCorridor) {
   EXPECT_LT(worst, 0.04) << "rounds " << r.rounds << " cells " << r.cells << " rms " << r.rms_first_m << " -> " << r.rms_last_m;
   EXPECT_LT(worst_h, 0.002);
   EXPECT_GT(r.cells, 100);
+}
+
+// A long, featureless corridor (two 260 m walls, a stub every 40 m so that the path's
+// length is held) seen to 60 m; the drive starts from the truth bent sideways by a slow arc
+// (0.25 m at the middle over 200 m: 1 m of wall bends by 0.1 um, so 1 m cells cannot see
+// it; a scan's 60 m of wall by 2 cm). GPS only at both ends.
+struct LongCorridor {
+  std::vector<Pose2> truth;
+  std::vector<ScanPoints> near;                     // the points within near_m, with normals
+  std::vector<std::vector<Eigen::Vector2d>> returns;  // every return
+  PoseGraph graph;
+};
+
+LongCorridor long_corridor(double near_m) {
+  std::mt19937 rng(11);
+  std::vector<Segment> world = {{{-30, 6}, {230, 6}}, {{-30, -6}, {230, -6}}};
+  for (double x = 0; x <= 200; x += 40) world.push_back({{x, 6}, {x, 5}}), world.push_back({{x + 20, -6}, {x + 20, -5}});
+  LongCorridor c;
+  const int n = 100;
+  for (int k = 0; k <= n; ++k) c.truth.emplace_back(2.0 * k, 0.0, 0.0);
+  for (const auto& p : c.truth) {
+    ScanPoints all = scan_at(p, world, 0.01, &rng, 60.0);
+    ScanPoints near;
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (all.points[i].norm() < near_m) near.points.push_back(all.points[i]), near.normals.push_back(all.normals[i]);
+    c.near.push_back(near);
+    c.returns.push_back(all.points);
+  }
+  for (int k = 0; k <= n; ++k) {
+    const double s = static_cast<double>(k) / n;
+    c.graph.add_node(Pose2(2.0 * k, 0.25 * std::sin(M_PI * s), std::atan(0.25 * M_PI / 200.0 * std::cos(M_PI * s))));
+  }
+  for (int k = 1; k <= n; ++k)  // weak odometry: the truth's steps, 0.2 m and 0.02 rad
+    c.graph.add_relative(k - 1, k, c.truth[static_cast<std::size_t>(k - 1)].between(c.truth[static_cast<std::size_t>(k)]),
+                         Eigen::Vector3d(0.04, 0.04, 4e-4).asDiagonal().toDenseMatrix());
+  for (int k : {0, 2, 4, 96, 98, 100})
+    c.graph.add_position(k, Eigen::Vector2d::Zero(), c.truth[static_cast<std::size_t>(k)].translation(),
+                         Eigen::Matrix2d::Identity() * 4e-4);
+  return c;
+}
+
+struct Errors {
+  double worst_m = 0.0, mean_m = 0.0;
+};
+
+Errors adjust(const LongCorridor& c, const ScanAdjustmentConfig& config, bool with_returns, ScanAdjustmentResult* out) {
+  std::vector<const ScanPoints*> ptrs;
+  std::vector<const std::vector<Eigen::Vector2d>*> returns;
+  for (std::size_t k = 0; k < c.near.size(); ++k) ptrs.push_back(&c.near[k]), returns.push_back(&c.returns[k]);
+  *out = adjust_scans(c.graph, ptrs, std::vector<bool>(c.truth.size(), false), config, {},
+                      with_returns ? returns : std::vector<const std::vector<Eigen::Vector2d>*>{});
+  Errors e;
+  for (std::size_t k = 0; k < c.truth.size(); ++k) {
+    const double d = translation_distance(out->poses[k], c.truth[k]);
+    e.worst_m = std::max(e.worst_m, d), e.mean_m += d / static_cast<double>(c.truth.size());
+  }
+  return e;
+}
+
+ScanAdjustmentConfig corridor_config() {
+  ScanAdjustmentConfig config;
+  config.point_sigma_m = 0.01;
+  config.max_rounds = 30;
+  config.max_frames_per_cell = 0;
+  return config;
+}
+
+// Measured (seeded): 1 m cells 0.032 m worst / 0.014 m mean, lines of up to 32 m 0.020 / 0.007 m.
+TEST(ScanAdjustment, LongLinesStraightenWhatOneMetreCellsCannotSee) {
+  const LongCorridor c = long_corridor(60.0);
+  ScanAdjustmentResult fixed_cells, long_lines;
+  ScanAdjustmentConfig config = corridor_config();
+  const Errors fixed_error = adjust(c, config, false, &fixed_cells);
+  config.max_cell_size_m = 32.0;
+  const Errors long_error = adjust(c, config, false, &long_lines);
+  ASSERT_TRUE(fixed_cells.ok) << fixed_cells.message;
+  ASSERT_TRUE(long_lines.ok) << long_lines.message;
+  EXPECT_GT(long_lines.mean_line_length_m, 8.0 * fixed_cells.mean_line_length_m);
+  EXPECT_LT(long_error.mean_m, 0.6 * fixed_error.mean_m) << "1 m cells " << fixed_error.mean_m << " m, long lines " << long_error.mean_m;
+  EXPECT_LT(long_error.worst_m, 0.75 * fixed_error.worst_m) << "1 m cells " << fixed_error.worst_m << " m, long lines " << long_error.worst_m;
+  EXPECT_LT(long_error.worst_m, 0.03);
+}
+
+// Measured (seeded): the points within 15 m 0.026 m worst / 0.010 m mean, every return 0.013 / 0.005 m.
+TEST(ScanAdjustment, FarReturnsJoinTheLinesOfTheNearPoints) {
+  const LongCorridor c = long_corridor(15.0);  // the preprocessing kept only what lies within 15 m
+  ScanAdjustmentConfig config = corridor_config();
+  config.max_cell_size_m = 32.0;
+  ScanAdjustmentResult near_only, all_returns;
+  const Errors near_error = adjust(c, config, false, &near_only);
+  config.use_returns = true;
+  const Errors returns_error = adjust(c, config, true, &all_returns);
+  ASSERT_TRUE(all_returns.ok) << all_returns.message;
+  long near_points = 0, returns = 0;
+  for (std::size_t k = 0; k < c.near.size(); ++k) near_points += static_cast<long>(c.near[k].size()), returns += static_cast<long>(c.returns[k].size());
+  EXPECT_GT(all_returns.returns_used, near_points + (returns - near_points) * 3 / 4) << near_points << " near points of " << returns;
+  EXPECT_LT(returns_error.mean_m, 0.7 * near_error.mean_m) << "near points " << near_error.mean_m << " m, all returns " << returns_error.mean_m;
+  EXPECT_LT(returns_error.worst_m, 0.7 * near_error.worst_m) << "near points " << near_error.worst_m << " m, all returns " << returns_error.worst_m;
+  EXPECT_LT(returns_error.worst_m, 0.02);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "scan/preprocess.hpp"
@@ -60,6 +61,30 @@ TEST(Preprocess, FoliageClustersAreRemoved) {
   const PreprocessResult unfiltered = preprocess(scan, SensorMounting{}, off);
   EXPECT_EQ(unfiltered.points_foliage, 0u);
   EXPECT_GE(unfiltered.points.size(), r.points.size() + r.points_foliage - r.points_foliage / 4);
+}
+
+// keep_returns: every return but the foliage clusters' (the bush), the kept points among them.
+TEST(Preprocess, ReturnsKeepAllButFoliage) {
+  auto world = room_world();
+  LaserSpec spec;
+  spec.range_noise_m = 0.01;
+  LaserScan scan = make_scan(world, Pose2(), spec, 3);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> depth(2.5, 3.5);
+  for (int i = 150; i < 190; ++i) scan.ranges_m[static_cast<std::size_t>(i)] = static_cast<float>(depth(rng));
+  const PreprocessResult plain = preprocess(scan, SensorMounting{}, PreprocessConfig{});
+  EXPECT_TRUE(plain.returns.empty());
+  PreprocessConfig config;
+  config.keep_returns = true;
+  const PreprocessResult r = preprocess(scan, SensorMounting{}, config);
+  EXPECT_EQ(r.points.size(), plain.points.size());
+  const std::size_t valid = scan.size() - r.invalid_beams - r.no_return_beams;
+  EXPECT_EQ(r.returns.size(), valid - r.points_foliage);
+  EXPECT_GT(r.returns.size(), r.points.size());
+  std::size_t found = 0;
+  for (const auto& p : r.points.points)
+    found += std::any_of(r.returns.begin(), r.returns.end(), [&](const Eigen::Vector2d& q) { return (p - q).norm() < 1e-12; });
+  EXPECT_EQ(found, r.points.size());
 }
 
 // A 181-beam, 1 deg laser in a 12 m wide hall: the walls are seen up to 60 m away at

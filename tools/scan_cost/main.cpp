@@ -69,6 +69,14 @@ int main(int argc, char** argv) {
     if (const char* e = std::getenv("SA_NORMAL")) config.max_normal_rms_deg = std::atof(e);
     if (const char* e = std::getenv("SA_RANGE_MAX")) config.max_range_m = std::atof(e);
     if (const char* e = std::getenv("SA_LINE_RMS")) config.max_line_rms_m = std::atof(e);
+    if (const char* e = std::getenv("SA_MAX_CELL")) config.max_cell_size_m = std::atof(e);
+    if (const char* e = std::getenv("SA_SPLIT")) config.split_rms_sigmas = std::atof(e);
+    if (const char* e = std::getenv("SA_MAX_FRAMES")) config.max_frames_per_cell = std::atoi(e);
+    if (const char* e = std::getenv("SA_PIECES")) config.split_pieces = std::atoi(e);
+    if (const char* e = std::getenv("SA_MEAN_SIGMAS")) config.split_mean_sigmas = std::atof(e);
+    if (const char* e = std::getenv("SA_FLOOR")) config.split_floor_m = std::atof(e);
+    if (const char* e = std::getenv("SA_GAP")) config.offset_gap_m = std::atof(e);
+    if (std::getenv("SA_VLINE")) config.variance_from_line = true;
     std::vector<const umbra::ScanPoints*> scans;
     std::vector<umbra::Pose2> est, truth;
     for (const auto& f : map.frames) {
