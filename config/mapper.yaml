@@ -357,6 +357,8 @@ network:
     split_floor_m: 0.005
     # each point's variance along its line's normal, not along its own noisy normal (true | false)
     variance_from_line: false
+    # the normal bins' first edge from the x axis [deg] ([-180.0, 180.0])
+    normal_bin_offset_deg: 0.0
     # measure every return of each map frame (to the laser's max range) against the lines, not only the preprocessed points (true | false)
     use_returns: false
     # a return joins the nearest line within this many of its sigmas ... [sigma] ([0.5, 100.0])

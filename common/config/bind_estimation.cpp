@@ -329,6 +329,8 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
   p.add(k + "scan_adjustment.split_floor_m", &a.split_floor_m, {0.0, 1.0}, "m", "... plus this");
   p.add(k + "scan_adjustment.variance_from_line", &a.variance_from_line,
         "each point's variance along its line's normal, not along its own noisy normal");
+  p.add(k + "scan_adjustment.normal_bin_offset_deg", &a.normal_bin_offset_deg, {-180.0, 180.0}, "deg",
+        "the normal bins' first edge from the x axis");
   p.add(k + "scan_adjustment.use_returns", &a.use_returns,
         "measure every return of each map frame (to the laser's max range) against the lines, not only the preprocessed points");
   p.add(k + "scan_adjustment.return_gate_sigmas", &a.return_gate_sigmas, {0.5, 100.0}, "sigma",

@@ -69,7 +69,7 @@ struct RoundCells {
 std::uint64_t cell_key(const Eigen::Vector2d& q, const Eigen::Vector2d& n, const ScanAdjustmentConfig& c) {
   const auto ix = static_cast<std::int64_t>(std::floor(q.x() / c.cell_size_m));
   const auto iy = static_cast<std::int64_t>(std::floor(q.y() / c.cell_size_m));
-  double angle = std::atan2(n.y(), n.x());
+  double angle = std::fmod(std::atan2(n.y(), n.x()) - c.normal_bin_offset_deg * M_PI / 180.0 + 2.0 * M_PI, M_PI);
   if (angle < 0.0) angle += M_PI;  // a line's normal: direction modulo pi
   const int bins = std::max(1, c.normal_bins);
   const auto bin = static_cast<std::int64_t>(std::min(bins - 1, static_cast<int>(angle / M_PI * bins)));

@@ -63,6 +63,8 @@ struct ScanAdjustmentConfig {
   /// Each point's variance along its line's normal (refitted once) instead of along its own
   /// normal, whose noise would weigh it by its own error.
   bool variance_from_line = false;
+  /// The normal bins' first edge (0: the x axis, so that walls along the axes sit on edges).
+  double normal_bin_offset_deg = 0.0;
   /// Far returns: every return of each frame (adjust_scans' `returns`) is measured against
   /// the lines the preprocessed points make, when within return_gate_sigmas of one (its
   /// variance along that line's normal by the noise model) and within line_margin_m of the
