@@ -87,6 +87,10 @@ int run(int argc, char** argv) {
     times.push_back(s.timestamp_s);
   }
   if (scans.empty()) throw InputError(a.world, 0, "", "the drive has no scans");
+  constexpr std::size_t kMaxScans = 8000;  // dense: (3 N)^2 doubles, N^3 work
+  if (scans.size() > kMaxScans)
+    throw InputError(a.world, 0, "", std::to_string(scans.size()) + " scans: the dense bound takes at most " +
+                                         std::to_string(kMaxScans) + " (choose a stretch with --first / --count)");
   // GPS: per axis the receiver's sigma and the written value's rounding (the finer,
   // longitude, step: a lower bound stays a lower bound).
   const double minute_step = std::pow(10.0, -scenario.gps.minute_decimals);

@@ -144,6 +144,8 @@ def bench_case(case, out, repeats, log):
                  plot=prefix + "-map-eval.png", title=label + " map frames vs ground truth", log_path=log)
     r["map"], r["map_dr"] = m["mapper"]["absolute"], m["dead reckoning"]["absolute"]
     r["map_3sigma_pct"] = inside_3_sigma(case.path("-map.gt.tum"), case.origin, prefix + "-map-frames.csv")
+    if getattr(case, "world", None):
+        r["bound_m"] = pose_bound(case, prefix + "-map-frames.csv", log)
     run([os.path.join(BIN, "map_figures"), "--map", map_path, "--truth", case.path("-map.gt.tum"), "--truth-origin",
          case.origin, "--dead-reckoning", prefix + "-map-dr.csv", "--out", prefix + "-map-figures.png", "--title",
          label + ": true, dead-reckoned and optimised maps"], log, pin=False)
@@ -182,6 +184,17 @@ def localize(case, map_path, prefix, cfg, repeats, log, record):
     return out
 
 
+def pose_bound(case, frames_csv, log):
+    """The Cramer-Rao bound of the simulated drive's positions at the map's frames
+    (tools/pose_bound): the RMSE no estimator beats with these scans, odometry and fixes."""
+    _, _, out = run([os.path.join(BIN, "pose_bound"), "--world", case.world, "--seed", str(case.seed), "--poses",
+                     frames_csv], log, pin=False)
+    for line in out.splitlines():
+        if "poses of" in line:
+            return float(line.split(":")[-1].split()[0])
+    return None
+
+
 def simulate(world, folder, log, seed=1):
     os.makedirs(folder, exist_ok=True)
     run([os.path.join(BIN, "simulate"), "--world", os.path.join(ROOT, "config", "worlds", world + ".yaml"), "--out",
@@ -196,23 +209,24 @@ def table(results):
     lines = [
         "| drive | map RMSE / max [m] (dead reckoning RMSE) | localization RMSE / p95 / max [m] | heading RMSE [deg] "
         "| map matching only RMSE / max [m] | dead reckoning RMSE [m] | matched | mapper [s] | latency median / p99 [ms] "
-        "| peak memory mapper / localizer [MB] | in a ground-truth map: RMSE / p95 / max [m] | map frames inside 3 sigma |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+        "| peak memory mapper / localizer [MB] | in a ground-truth map: RMSE / p95 / max [m] | map frames inside 3 sigma "
+        "| map RMSE bound (Cramer-Rao) [m] |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in results:
         if "error" in r:
-            lines.append("| %s | failed: %s |" % (r["name"], r["error"].splitlines()[0][:120]) + " |" * 10)
+            lines.append("| %s | failed: %s |" % (r["name"], r["error"].splitlines()[0][:120]) + " |" * 11)
             continue
         m, d, l = r["map"]["position_m"], r["map_dr"]["position_m"], r["loc"]
         u, mm, dr = l["ukf"]["position_m"], l["mm"]["position_m"], l["dr"]["position_m"]
         gt = r.get("loc_gt_map")
         gts = ("%s / %s / %s" % (fmt(gt["ukf"]["position_m"]["rmse"]), fmt(gt["ukf"]["position_m"]["p95"]),
                                  fmt(gt["ukf"]["position_m"]["max"])) if gt else "-")
-        lines.append("| %s | %s / %s (%s) | %s / %s / %s | %s (map %s) | %s / %s | %s | %s %% | %s | %s / %s | %s / %s | %s | %s %% |" % (
+        lines.append("| %s | %s / %s (%s) | %s / %s / %s | %s (map %s) | %s / %s | %s | %s %% | %s | %s / %s | %s / %s | %s | %s %% | %s |" % (
             r["name"], fmt(m["rmse"]), fmt(m["max"]), fmt(d["rmse"], 2), fmt(u["rmse"]), fmt(u["p95"]), fmt(u["max"]),
             fmt(l["ukf"]["heading_deg"]["rmse"], 2), fmt(r["map"]["heading_deg"]["rmse"], 2), fmt(mm["rmse"]),
             fmt(mm["max"]), fmt(dr["rmse"], 2), fmt(l["matched_pct"], 1), fmt(r["mapper_s"], 2),
             fmt(l["latency_median_ms"], 3), fmt(l["latency_p99_ms"], 3), fmt(r["mapper_mb"], 0), fmt(r["localizer_mb"], 0),
-            gts, fmt(r.get("map_3sigma_pct"), 1)))
+            gts, fmt(r.get("map_3sigma_pct"), 1), fmt(r.get("bound_m"))))
     return "\n".join(lines)
 
 
@@ -226,7 +240,7 @@ def main():
     ap.add_argument("--seeds", default="1", help="simulator seeds for every world, e.g. 1,2,3,4,5")
     ap.add_argument("--only", help="comma-separated real drives to run (default: all in --datasets)")
     a = ap.parse_args()
-    for tool in ["mapper", "localizer", "evaluate", "simulate", "map_figures"]:
+    for tool in ["mapper", "localizer", "evaluate", "simulate", "map_figures", "pose_bound"]:
         if not os.path.exists(os.path.join(BIN, tool)):
             sys.exit("benchmark: %s not built (run tools/scripts/build.sh)" % os.path.join(BIN, tool))
     os.makedirs(a.results, exist_ok=True)
@@ -254,6 +268,7 @@ def main():
             name = [f for f in os.listdir(folder) if f.endswith(".origin")][0][:-len(".origin")]
             c = Case(name, folder, os.path.join(folder, name + ".origin"), ["--config", SIM_SENSOR], False)
             c.label = label
+            c.world, c.seed = os.path.join(ROOT, "config", "worlds", world + ".yaml"), seed
             cases.append(c)
     results = []
     for c in cases:
