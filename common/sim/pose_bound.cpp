@@ -101,6 +101,27 @@ void add_scans(const Raycaster& world, const std::vector<BoundScan>& scans, cons
     if (!c.empty()) eliminate<3>(c, config.surface_rank_tolerance, info), ++out->surfaces;
 }
 
+// The scans in pairs (config.pairwise_gaps): each pair's 6 x 6 information from its two
+// scans alone, added to the pair's blocks.
+void add_pairs(const Raycaster& world, const std::vector<BoundScan>& scans, const PoseBoundConfig& config,
+               Eigen::MatrixXd* info, PoseInformation* out) {
+  for (std::size_t i = 0; i < scans.size(); ++i)
+    for (int gap : config.pairwise_gaps) {
+      if (gap < 1) continue;
+      const std::size_t j = i + static_cast<std::size_t>(gap);
+      if (j >= scans.size()) continue;
+      Eigen::MatrixXd pair = Eigen::MatrixXd::Zero(6, 6);
+      PoseInformation counts;
+      add_scans(world, {scans[i], scans[j]}, config, &pair, &counts);
+      out->returns += counts.returns;
+      const auto a = static_cast<Eigen::Index>(3 * i), b = static_cast<Eigen::Index>(3 * j);
+      info->block<3, 3>(a, a) += pair.block<3, 3>(0, 0);
+      info->block<3, 3>(a, b) += pair.block<3, 3>(0, 3);
+      info->block<3, 3>(b, a) += pair.block<3, 3>(3, 0);
+      info->block<3, 3>(b, b) += pair.block<3, 3>(3, 3);
+    }
+}
+
 // Relative pose a^-1 b: Jacobians with respect to a and b (x, y, heading each).
 void between_jacobians(const Pose2& a, const Pose2& b, Eigen::Matrix3d* ja, Eigen::Matrix3d* jb) {
   const Eigen::Matrix2d rt = a.rotation().transpose();
@@ -172,7 +193,8 @@ PoseInformation pose_information(const Raycaster& world, const std::vector<Bound
   PoseInformation out;
   const auto dim = static_cast<Eigen::Index>(3 * scans.size());
   out.matrix = Eigen::MatrixXd::Zero(dim, dim);
-  if (config.use_scans) add_scans(world, scans, config, &out.matrix, &out);
+  if (config.use_scans && config.pairwise_gaps.empty()) add_scans(world, scans, config, &out.matrix, &out);
+  if (config.use_scans && !config.pairwise_gaps.empty()) add_pairs(world, scans, config, &out.matrix, &out);
   if (config.use_odometry) add_odometry(scans, config, &out.matrix);
   if (config.anchor_first && !scans.empty()) out.matrix.topLeftCorner<3, 3>() += 1e12 * Eigen::Matrix3d::Identity();
   for (const auto& f : fixes) {

@@ -46,6 +46,11 @@ struct PoseBoundConfig {
   bool use_scans = true;            ///< false: odometry and fixes only
   bool use_odometry = true;         ///< the odometry's random errors between consecutive scans
   bool anchor_first = false;        ///< hold the first scan's pose exactly (a bound relative to it)
+  /// Empty: the scans' returns jointly (every surface shared by every scan that saw it).
+  /// Else the scans only in pairs (i, i + gap) for these gaps, each pair's information
+  /// its two scans' alone, summed as if independent: what a pose graph of ideal pairwise
+  /// registrations holds at best.
+  std::vector<int> pairwise_gaps;
   OdometryConfig odometry;          ///< its variances and integration step
   /// Eigenvalues of a surface's information below this share of its largest are
   /// unobserved directions (a line seen by one return): pseudo-inverse.

@@ -64,15 +64,17 @@ struct Row {
   Pose2 odometry;  // the odometry's relative pose of the same pair
 };
 
-void write_row(std::FILE* out, const Row& r, const std::vector<Pose2>& truth, const std::vector<double>& travel) {
+void write_row(std::FILE* out, const Row& r, const std::vector<Pose2>& truth, const std::vector<double>& travel,
+               const std::vector<double>& times) {
   const Pose2 t = truth[static_cast<std::size_t>(r.from)].between(truth[static_cast<std::size_t>(r.to)]);
   const Eigen::Vector3d e(r.measured.x - t.x, r.measured.y - t.y, umbra::angle_diff(r.measured.heading, t.heading));
   const Eigen::LDLT<Eigen::Matrix3d> ldlt(r.covariance);
   const double d2 = ldlt.info() == Eigen::Success ? e.dot(ldlt.solve(e)) : -1.0;
-  std::fprintf(out, "%s,%d,%d,%.3f,%.6f,%.6f,%.8f,%.6f,%.6f,%.8f,%.4f,%.6f,%.6f,%.8f,%.4f,%.4f\n", r.kind.c_str(),
+  std::fprintf(out, "%s,%d,%d,%.3f,%.6f,%.6f,%.8f,%.6f,%.6f,%.8f,%.4f,%.6f,%.6f,%.8f,%.4f,%.4f,%.6f,%.6f\n", r.kind.c_str(),
                r.from, r.to, travel[static_cast<std::size_t>(r.to)], e.x(), e.y(), e.z(), std::sqrt(r.covariance(0, 0)),
                std::sqrt(r.covariance(1, 1)), std::sqrt(r.covariance(2, 2)), d2, r.odometry.x - t.x,
-               r.odometry.y - t.y, umbra::angle_diff(r.odometry.heading, t.heading), t.x, t.y);
+               r.odometry.y - t.y, umbra::angle_diff(r.odometry.heading, t.heading), t.x, t.y,
+               times[static_cast<std::size_t>(r.from)], times[static_cast<std::size_t>(r.to)]);
 }
 
 int run(int argc, char** argv) {
@@ -98,7 +100,8 @@ int run(int argc, char** argv) {
   const int n = static_cast<int>(frames.size());
   std::vector<Pose2> truth;
   std::vector<double> travel(1, 0.0);
-  for (const auto& f : frames) truth.push_back(truth_at(gt, f.timestamp_s));
+  std::vector<double> times;
+  for (const auto& f : frames) truth.push_back(truth_at(gt, f.timestamp_s)), times.push_back(f.timestamp_s);
   for (int k = 1; k < n; ++k)
     travel.push_back(travel.back() + umbra::translation_distance(truth[static_cast<std::size_t>(k - 1)],
                                                                  truth[static_cast<std::size_t>(k)]));
@@ -119,7 +122,7 @@ int run(int argc, char** argv) {
   std::FILE* out = std::fopen(out_path.c_str(), "w");
   if (!out) throw umbra::app::UsageError("cannot write " + out_path);
   std::fprintf(out, "kind,from,to,travel_m,e_along,e_across,e_heading,s_along,s_across,s_heading,d2,"
-                    "odo_along,odo_across,odo_heading,true_along,true_across\n");
+                    "odo_along,odo_across,odo_heading,true_along,true_across,t_from,t_to\n");
   auto odo_rel = [&](int j, int k) {
     return frames[static_cast<std::size_t>(j)].odometry.between(frames[static_cast<std::size_t>(k)].odometry);
   };
@@ -139,7 +142,7 @@ int run(int argc, char** argv) {
       const bool odo = l.kind == mapping::NetworkEdge::Kind::kOdometry;
       write_row(out, {odo ? "odometry" : (l.from == k - 1 ? "frontend_prev" : "frontend_" + std::to_string(k - l.from)),
                       l.from, l.to, l.measurement, l.covariance, odo_rel(l.from, l.to)},
-                truth, travel);
+                truth, travel, times);
     }
   }
   std::fprintf(stderr, "link_audit: %d frames, %zu front-end links\n", n, network.links().size());
@@ -157,13 +160,13 @@ int run(int argc, char** argv) {
         if (a.trusted)
           write_row(out, {"pair_odo_" + std::to_string(gap), j, k, a.pose, mc.icp_covariance_scale * a.covariance,
                           odo_rel(j, k)},
-                    truth, travel);
+                    truth, travel, times);
         prior.guess = truth[static_cast<std::size_t>(j)].between(truth[static_cast<std::size_t>(k)]);
         const registration::IcpResult b = registration::align(ref, frames[static_cast<std::size_t>(k)].scan, prior, mc.icp);
         if (b.trusted)
           write_row(out, {"pair_true_" + std::to_string(gap), j, k, b.pose, mc.icp_covariance_scale * b.covariance,
                           odo_rel(j, k)},
-                    truth, travel);
+                    truth, travel, times);
         // The same pair the other way round (frame j's scan onto frame k's), inverted: a
         // bias that changes sign comes from which scan is the reference.
         if (reverse) {
@@ -174,7 +177,7 @@ int run(int argc, char** argv) {
           if (r.trusted)
             write_row(out, {"pair_rev_" + std::to_string(gap), j, k, r.pose.inverse(),
                             mc.icp_covariance_scale * inverse_covariance(r.pose, r.covariance), odo_rel(j, k)},
-                      truth, travel);
+                      truth, travel, times);
         }
       }
       // The local map placed by the truth, registered from the odometry guess.
@@ -185,7 +188,7 @@ int run(int argc, char** argv) {
       const registration::IcpResult c = registration::align(lm, frames[static_cast<std::size_t>(k)].scan, prior, mc.icp);
       if (c.trusted)
         write_row(out, {"local_true", k - 1, k, c.pose, mc.icp_covariance_scale * c.covariance, odo_rel(k - 1, k)},
-                  truth, travel);
+                  truth, travel, times);
     }
   }
   std::fclose(out);

@@ -22,7 +22,7 @@ namespace {
 using namespace umbra;
 
 struct Arguments {
-  std::string world, seed = "1", drive = "map", poses, out, piece = "0", first = "0", count = "0", stride = "1", range;
+  std::string world, seed = "1", drive = "map", poses, out, piece = "0", first = "0", count = "0", stride = "1", range, pairs;
   bool anchor_first = false;
   bool no_scans = false, no_odometry = false;
 };
@@ -44,6 +44,7 @@ app::Options make_options(Arguments* a) {
   o.value("count", "N", "... and N of them (default 0: to the end)", &a->count);
   o.value("stride", "S", "... every S-th of them (default 1)", &a->stride);
   o.value("max-range-m", "R", "use returns closer than R only (default: the laser's range)", &a->range);
+  o.value("pairwise", "GAPS", "the scans only in pairs at these gaps, e.g. 1,2,3,5,8,13,21,34 (a pose graph of ideal pairwise registrations)", &a->pairs);
   o.flag("anchor-first", "hold the first scan used exactly: the bound relative to it (no GPS needed)", &a->anchor_first);
   o.flag("no-scans", "leave the laser out (odometry and fixes only)", &a->no_scans);
   o.flag("no-odometry", "leave the odometry out", &a->no_odometry);
@@ -113,6 +114,13 @@ int run(int argc, char** argv) {
   config.use_scans = !a.no_scans;
   config.use_odometry = !a.no_odometry;
   config.anchor_first = a.anchor_first;
+  for (std::size_t start = 0; !a.pairs.empty() && start <= a.pairs.size();) {
+    const std::size_t end = std::min(a.pairs.find(',', start), a.pairs.size());
+    const int gap = app::parse_int("pairwise", a.pairs.substr(start, end - start));
+    if (gap < 1) throw app::UsageError("option --pairwise: gaps are positive integers, got '" + a.pairs + "'");
+    config.pairwise_gaps.push_back(gap);
+    start = end + 1;
+  }
   const double piece = app::parse_number("--piece-m", a.piece);
   const sim::Raycaster world(sim::split_segments(sim::world_segments(spec.world), piece), spec.world.circles);
   std::fprintf(stderr, "pose_bound: %s %s drive, seed %s: %zu scans, %zu RTK fixes (sigma %.4f m)\n",
