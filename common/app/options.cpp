@@ -134,6 +134,14 @@ int parse_int(const std::string& option, const std::string& text) {
   return v;
 }
 
+std::uint64_t parse_unsigned(const std::string& option, const std::string& text) {
+  std::uint64_t v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size())
+    throw UsageError("option --" + option + ": expected a non-negative integer, got '" + text + "'");
+  return v;
+}
+
 std::vector<double> parse_number_list(const std::string& option, const std::string& text, std::size_t expected) {
   std::vector<double> out;
   std::stringstream ss(text);

@@ -2,6 +2,7 @@
 // GNU-style long options for every umbra program: --name VALUE, --name=VALUE,
 // repeated options, flags, positionals, and --help. Bad usage throws UsageError,
 // which run_main turns into a one-line reason on stderr and exit code 2.
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -60,5 +61,7 @@ class Options {
 std::vector<double> parse_number_list(const std::string& option, const std::string& text, std::size_t expected);
 double parse_number(const std::string& option, const std::string& text);
 int parse_int(const std::string& option, const std::string& text);
+/// A non-negative integer of 64 bits (a seed); throws UsageError naming the option.
+std::uint64_t parse_unsigned(const std::string& option, const std::string& text);
 
 }  // namespace umbra::app

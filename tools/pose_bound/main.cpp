@@ -52,12 +52,6 @@ app::Options make_options(Arguments* a) {
   return o;
 }
 
-std::uint64_t parse_seed(const std::string& text) {
-  const int v = app::parse_int("--seed", text);
-  if (v < 0) throw app::UsageError("option --seed: expected a non-negative integer, got '" + text + "'");
-  return static_cast<std::uint64_t>(v);
-}
-
 std::size_t nearest_scan(const std::vector<double>& times, double t) {
   const auto it = std::lower_bound(times.begin(), times.end(), t);
   if (it == times.begin()) return 0;
@@ -73,16 +67,17 @@ int run(int argc, char** argv) {
   if (a.drive != "map" && a.drive != "loc") throw app::UsageError("option --drive: expected map or loc, got '" + a.drive + "'");
   const sim::SimulationSpec spec = io::read_world_file(a.world);
   const sim::DriveScenario& scenario = a.drive == "map" ? spec.map_drive : spec.loc_drive;
-  const sim::SimulatedDrive drive = sim::simulate_drive(spec.world, scenario, parse_seed(a.seed));
+  const sim::SimulatedDrive drive = sim::simulate_drive(spec.world, scenario, app::parse_unsigned("seed", a.seed));
 
   std::vector<sim::BoundScan> scans;
   std::vector<double> times;
-  const auto first = static_cast<std::size_t>(std::max(0, app::parse_int("--first", a.first)));
-  const int count = app::parse_int("--count", a.count), stride = app::parse_int("--stride", a.stride);
+  const auto first = static_cast<std::size_t>(app::parse_unsigned("first", a.first));
+  const auto count = static_cast<std::size_t>(app::parse_unsigned("count", a.count));
+  const int stride = app::parse_int("stride", a.stride);
   if (stride < 1) throw app::UsageError("option --stride: expected a positive integer, got '" + a.stride + "'");
   for (std::size_t i = first; i < drive.drive.scans.size() && i < drive.ground_truth.size();
        i += static_cast<std::size_t>(stride)) {
-    if (count > 0 && scans.size() >= static_cast<std::size_t>(count)) break;
+    if (count > 0 && scans.size() >= count) break;
     const LaserScan& s = drive.drive.scans[i];
     scans.push_back({drive.ground_truth[i].pose, s.angle_min_rad, s.angle_increment_rad, s.size()});
     times.push_back(s.timestamp_s);
@@ -108,7 +103,7 @@ int run(int argc, char** argv) {
   config.range_sigma_m = scenario.laser.range_noise_m;
   config.bearing_sigma_rad = deg_to_rad(scenario.laser.angle_noise_deg);
   config.max_range_m = scenario.laser.max_range_m;
-  if (!a.range.empty()) config.max_range_m = std::min(config.max_range_m, app::parse_number("--max-range-m", a.range));
+  if (!a.range.empty()) config.max_range_m = std::min(config.max_range_m, app::parse_number("max-range-m", a.range));
   config.laser_in_robot = drive.drive.mounting.laser_in_robot;
   config.odometry = scenario.odometry;
   config.use_scans = !a.no_scans;
@@ -121,7 +116,7 @@ int run(int argc, char** argv) {
     config.pairwise_gaps.push_back(gap);
     start = end + 1;
   }
-  const double piece = app::parse_number("--piece-m", a.piece);
+  const double piece = app::parse_number("piece-m", a.piece);
   const sim::Raycaster world(sim::split_segments(sim::world_segments(spec.world), piece), spec.world.circles);
   std::fprintf(stderr, "pose_bound: %s %s drive, seed %s: %zu scans, %zu RTK fixes (sigma %.4f m)\n",
                spec.world.name.c_str(), a.drive.c_str(), a.seed.c_str(), scans.size(), fixes.size(), fix_sigma);

@@ -1,6 +1,5 @@
 // simulate: writes a mapping drive and a localization drive of a simulated world
 // (Yang et al. 2011, section 5.1) in the layout of ../shared/datasets. See --help.
-#include <charconv>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -37,14 +36,6 @@ app::Options make_options(Arguments* a) {
   o.value("seed", "N", "seed of every noise source, a non-negative integer (default 1)", &a->seed);
   o.epilog("Example:\n  simulate --world config/worlds/street.yaml --out /tmp/street --seed 7");
   return o;
-}
-
-std::uint64_t parse_seed(const std::string& text) {
-  std::uint64_t v = 0;
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size())
-    throw app::UsageError("option --seed: expected a non-negative integer, got '" + text + "'");
-  return v;
 }
 
 void make_folder(const std::string& dir) {
@@ -89,7 +80,7 @@ int run(int argc, char** argv) {
   Arguments a;
   app::Options options = make_options(&a);
   if (!options.parse(argc, argv)) return 0;
-  const std::uint64_t seed = parse_seed(a.seed);
+  const std::uint64_t seed = app::parse_unsigned("seed", a.seed);
   const sim::SimulationSpec spec = io::read_world_file(a.world);
   make_folder(a.out);
   const std::string base = (std::filesystem::path(a.out) / spec.world.name).string();

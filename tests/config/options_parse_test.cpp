@@ -1,0 +1,31 @@
+// The shared option parsers (app/options.hpp): a non-negative 64-bit integer (seeds), and
+// the reason naming the option when the text is not one.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <string>
+
+#include "app/options.hpp"
+
+namespace umbra::app {
+namespace {
+
+TEST(OptionParse, UnsignedTakesTheWhole64BitRange) {
+  EXPECT_EQ(parse_unsigned("seed", "0"), 0u);
+  EXPECT_EQ(parse_unsigned("seed", "7"), 7u);
+  EXPECT_EQ(parse_unsigned("seed", "18446744073709551615"), UINT64_MAX);
+}
+
+TEST(OptionParse, UnsignedRejectsSignsGarbageAndOverflowNamingTheOption) {
+  for (const std::string bad : {"-1", "", "1.5", "12x", "18446744073709551616", " 3"}) {
+    try {
+      parse_unsigned("seed", bad);
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const UsageError& e) {
+      EXPECT_EQ(std::string(e.what()), "option --seed: expected a non-negative integer, got '" + bad + "'");
+    }
+  }
+}
+
+}  // namespace
+}  // namespace umbra::app
