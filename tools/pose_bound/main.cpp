@@ -11,6 +11,7 @@
 #include "app/options.hpp"
 #include "app/run_main.hpp"
 #include "core/angles.hpp"
+#include "core/time_index.hpp"
 #include "io/error.hpp"
 #include "io/pose_file.hpp"
 #include "io/world_file.hpp"
@@ -52,14 +53,6 @@ app::Options make_options(Arguments* a) {
   return o;
 }
 
-std::size_t nearest_scan(const std::vector<double>& times, double t) {
-  const auto it = std::lower_bound(times.begin(), times.end(), t);
-  if (it == times.begin()) return 0;
-  if (it == times.end()) return times.size() - 1;
-  const auto k = static_cast<std::size_t>(it - times.begin());
-  return (t - times[k - 1] < times[k] - t) ? k - 1 : k;
-}
-
 int run(int argc, char** argv) {
   Arguments a;
   app::Options options = make_options(&a);
@@ -94,10 +87,13 @@ int run(int argc, char** argv) {
   const double rounding_m = minute_step / 60.0 * 111320.0 * std::cos(lat_rad);
   const double fix_sigma = std::sqrt(scenario.gps.sigma_horizontal_m * scenario.gps.sigma_horizontal_m +
                                      rounding_m * rounding_m / 12.0);
+  TimeIndex by_time;  // the scans used, by timestamp
+  for (std::size_t i = 0; i < times.size(); ++i) by_time.add(0, times[i], i);
+  const auto nearest_scan = [&by_time](double t) { return *by_time.nearest(0, t); };
   std::vector<sim::BoundFix> fixes;
   for (const auto& f : drive.drive.gps)
     if (f.quality == 4 && f.timestamp_s >= times.front() - 0.05 && f.timestamp_s <= times.back() + 0.05)
-      fixes.push_back({nearest_scan(times, f.timestamp_s), fix_sigma});
+      fixes.push_back({nearest_scan(f.timestamp_s), fix_sigma});
 
   sim::PoseBoundConfig config;
   config.range_sigma_m = scenario.laser.range_noise_m;
@@ -131,7 +127,7 @@ int run(int argc, char** argv) {
     const io::PoseTable table = io::read_poses(a.poses);
     double sum = 0.0;
     for (const auto& row : table.rows) {
-      const Eigen::Matrix3d& c = r.covariances[nearest_scan(times, row.timestamp_s)];
+      const Eigen::Matrix3d& c = r.covariances[nearest_scan(row.timestamp_s)];
       sum += c(0, 0) + c(1, 1);
     }
     if (!table.rows.empty())
