@@ -142,11 +142,16 @@ std::uint64_t parse_unsigned(const std::string& option, const std::string& text)
   return v;
 }
 
-std::vector<double> parse_number_list(const std::string& option, const std::string& text, std::size_t expected) {
+std::vector<double> parse_number_list(const std::string& option, const std::string& text) {
   std::vector<double> out;
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) out.push_back(parse_number(option, item));
+  return out;
+}
+
+std::vector<double> parse_number_list(const std::string& option, const std::string& text, std::size_t expected) {
+  const std::vector<double> out = parse_number_list(option, text);
   if (out.size() != expected)
     throw UsageError("option --" + option + ": expected " + std::to_string(expected) + " comma-separated numbers, got '" +
                      text + "'");

@@ -59,6 +59,8 @@ class Options {
 
 /// Parses "a,b,c" into numbers; throws UsageError naming the option.
 std::vector<double> parse_number_list(const std::string& option, const std::string& text, std::size_t expected);
+/// ... any number of them (empty text: none).
+std::vector<double> parse_number_list(const std::string& option, const std::string& text);
 double parse_number(const std::string& option, const std::string& text);
 int parse_int(const std::string& option, const std::string& text);
 /// A non-negative integer of 64 bits (a seed); throws UsageError naming the option.

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "app/options.hpp"
 
@@ -25,6 +26,17 @@ TEST(OptionParse, UnsignedRejectsSignsGarbageAndOverflowNamingTheOption) {
       EXPECT_EQ(std::string(e.what()), "option --seed: expected a non-negative integer, got '" + bad + "'");
     }
   }
+}
+
+TEST(OptionParse, NumberListOfAnyLengthAndOfAGivenOne) {
+  EXPECT_TRUE(parse_number_list("gaps", "").empty());
+  const std::vector<double> v = parse_number_list("gaps", "1,2.5,34");
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_DOUBLE_EQ(v[1], 2.5);
+  EXPECT_THROW(parse_number_list("gaps", "1,,2"), UsageError);
+  EXPECT_THROW(parse_number_list("gaps", "1,x"), UsageError);
+  EXPECT_EQ(parse_number_list("xy", "3,4", 2).size(), 2u);
+  EXPECT_THROW(parse_number_list("xy", "3,4,5", 2), UsageError);
 }
 
 }  // namespace

@@ -105,12 +105,10 @@ int run(int argc, char** argv) {
   config.use_scans = !a.no_scans;
   config.use_odometry = !a.no_odometry;
   config.anchor_first = a.anchor_first;
-  for (std::size_t start = 0; !a.pairs.empty() && start <= a.pairs.size();) {
-    const std::size_t end = std::min(a.pairs.find(',', start), a.pairs.size());
-    const int gap = app::parse_int("pairwise", a.pairs.substr(start, end - start));
-    if (gap < 1) throw app::UsageError("option --pairwise: gaps are positive integers, got '" + a.pairs + "'");
-    config.pairwise_gaps.push_back(gap);
-    start = end + 1;
+  for (const double gap : app::parse_number_list("pairwise", a.pairs)) {
+    if (gap < 1 || gap != std::floor(gap) || gap > 1e6)
+      throw app::UsageError("option --pairwise: gaps are positive integers, got '" + a.pairs + "'");
+    config.pairwise_gaps.push_back(static_cast<int>(gap));
   }
   const double piece = app::parse_number("piece-m", a.piece);
   const sim::Raycaster world(sim::split_segments(sim::world_segments(spec.world), piece), spec.world.circles);
