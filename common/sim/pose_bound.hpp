@@ -48,8 +48,9 @@ struct PoseBoundConfig {
   bool anchor_first = false;        ///< hold the first scan's pose exactly (a bound relative to it)
   /// Empty: the scans' returns jointly (every surface shared by every scan that saw it).
   /// Else the scans only in pairs (i, i + gap) for these gaps, each pair's information
-  /// its two scans' alone, summed as if independent: what a pose graph of ideal pairwise
-  /// registrations holds at best.
+  /// its two scans' alone, summed as if independent: a pose graph of ideal pairwise
+  /// registrations. It counts each scan once per pair it is in, so it is optimistic and
+  /// no bound (the joint one is).
   std::vector<int> pairwise_gaps;
   OdometryConfig odometry;          ///< its variances and integration step
   /// Eigenvalues of a surface's information below this share of its largest are

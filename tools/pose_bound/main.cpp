@@ -45,7 +45,7 @@ app::Options make_options(Arguments* a) {
   o.value("count", "N", "... and N of them (default 0: to the end)", &a->count);
   o.value("stride", "S", "... every S-th of them (default 1)", &a->stride);
   o.value("max-range-m", "R", "use returns closer than R only (default: the laser's range)", &a->range);
-  o.value("pairwise", "GAPS", "the scans only in pairs at these gaps, e.g. 1,2,3,5,8,13,21,34 (a pose graph of ideal pairwise registrations)", &a->pairs);
+  o.value("pairwise", "GAPS", "the scans only in pairs at these gaps, e.g. 1,34: a pose graph of ideal pairwise registrations, each scan counted once per pair (optimistic, no bound)", &a->pairs);
   o.flag("anchor-first", "hold the first scan used exactly: the bound relative to it (no GPS needed)", &a->anchor_first);
   o.flag("no-scans", "leave the laser out (odometry and fixes only)", &a->no_scans);
   o.flag("no-odometry", "leave the odometry out", &a->no_odometry);
