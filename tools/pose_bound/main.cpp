@@ -11,6 +11,7 @@
 #include "app/options.hpp"
 #include "app/run_main.hpp"
 #include "core/angles.hpp"
+#include "core/time_index.hpp"
 #include "io/error.hpp"
 #include "io/pose_file.hpp"
 #include "io/world_file.hpp"
@@ -22,7 +23,7 @@ namespace {
 using namespace umbra;
 
 struct Arguments {
-  std::string world, seed = "1", drive = "map", poses, out, piece = "0", first = "0", count = "0", stride = "1", range;
+  std::string world, seed = "1", drive = "map", poses, out, piece = "0", first = "0", count = "0", stride = "1", range, pairs;
   bool anchor_first = false;
   bool no_scans = false, no_odometry = false;
 };
@@ -44,25 +45,12 @@ app::Options make_options(Arguments* a) {
   o.value("count", "N", "... and N of them (default 0: to the end)", &a->count);
   o.value("stride", "S", "... every S-th of them (default 1)", &a->stride);
   o.value("max-range-m", "R", "use returns closer than R only (default: the laser's range)", &a->range);
+  o.value("pairwise", "GAPS", "the scans only in pairs at these gaps, e.g. 1,34: a pose graph of ideal pairwise registrations, each scan counted once per pair (optimistic, no bound)", &a->pairs);
   o.flag("anchor-first", "hold the first scan used exactly: the bound relative to it (no GPS needed)", &a->anchor_first);
   o.flag("no-scans", "leave the laser out (odometry and fixes only)", &a->no_scans);
   o.flag("no-odometry", "leave the odometry out", &a->no_odometry);
   o.epilog("Example:\n  pose_bound --world config/worlds/street.yaml --seed 1 --poses street.csv");
   return o;
-}
-
-std::uint64_t parse_seed(const std::string& text) {
-  const int v = app::parse_int("--seed", text);
-  if (v < 0) throw app::UsageError("option --seed: expected a non-negative integer, got '" + text + "'");
-  return static_cast<std::uint64_t>(v);
-}
-
-std::size_t nearest_scan(const std::vector<double>& times, double t) {
-  const auto it = std::lower_bound(times.begin(), times.end(), t);
-  if (it == times.begin()) return 0;
-  if (it == times.end()) return times.size() - 1;
-  const auto k = static_cast<std::size_t>(it - times.begin());
-  return (t - times[k - 1] < times[k] - t) ? k - 1 : k;
 }
 
 int run(int argc, char** argv) {
@@ -72,21 +60,26 @@ int run(int argc, char** argv) {
   if (a.drive != "map" && a.drive != "loc") throw app::UsageError("option --drive: expected map or loc, got '" + a.drive + "'");
   const sim::SimulationSpec spec = io::read_world_file(a.world);
   const sim::DriveScenario& scenario = a.drive == "map" ? spec.map_drive : spec.loc_drive;
-  const sim::SimulatedDrive drive = sim::simulate_drive(spec.world, scenario, parse_seed(a.seed));
+  const sim::SimulatedDrive drive = sim::simulate_drive(spec.world, scenario, app::parse_unsigned("seed", a.seed));
 
   std::vector<sim::BoundScan> scans;
   std::vector<double> times;
-  const auto first = static_cast<std::size_t>(std::max(0, app::parse_int("--first", a.first)));
-  const int count = app::parse_int("--count", a.count), stride = app::parse_int("--stride", a.stride);
+  const auto first = static_cast<std::size_t>(app::parse_unsigned("first", a.first));
+  const auto count = static_cast<std::size_t>(app::parse_unsigned("count", a.count));
+  const int stride = app::parse_int("stride", a.stride);
   if (stride < 1) throw app::UsageError("option --stride: expected a positive integer, got '" + a.stride + "'");
   for (std::size_t i = first; i < drive.drive.scans.size() && i < drive.ground_truth.size();
        i += static_cast<std::size_t>(stride)) {
-    if (count > 0 && scans.size() >= static_cast<std::size_t>(count)) break;
+    if (count > 0 && scans.size() >= count) break;
     const LaserScan& s = drive.drive.scans[i];
     scans.push_back({drive.ground_truth[i].pose, s.angle_min_rad, s.angle_increment_rad, s.size()});
     times.push_back(s.timestamp_s);
   }
   if (scans.empty()) throw InputError(a.world, 0, "", "the drive has no scans");
+  constexpr std::size_t kMaxScans = 8000;  // dense: (3 N)^2 doubles, N^3 work
+  if (scans.size() > kMaxScans)
+    throw InputError(a.world, 0, "", std::to_string(scans.size()) + " scans: the dense bound takes at most " +
+                                         std::to_string(kMaxScans) + " (choose a stretch with --first / --count)");
   // GPS: per axis the receiver's sigma and the written value's rounding (the finer,
   // longitude, step: a lower bound stays a lower bound).
   const double minute_step = std::pow(10.0, -scenario.gps.minute_decimals);
@@ -94,22 +87,30 @@ int run(int argc, char** argv) {
   const double rounding_m = minute_step / 60.0 * 111320.0 * std::cos(lat_rad);
   const double fix_sigma = std::sqrt(scenario.gps.sigma_horizontal_m * scenario.gps.sigma_horizontal_m +
                                      rounding_m * rounding_m / 12.0);
+  TimeIndex by_time;  // the scans used, by timestamp
+  for (std::size_t i = 0; i < times.size(); ++i) by_time.add(0, times[i], i);
+  const auto nearest_scan = [&by_time](double t) { return *by_time.nearest(0, t); };
   std::vector<sim::BoundFix> fixes;
   for (const auto& f : drive.drive.gps)
     if (f.quality == 4 && f.timestamp_s >= times.front() - 0.05 && f.timestamp_s <= times.back() + 0.05)
-      fixes.push_back({nearest_scan(times, f.timestamp_s), fix_sigma});
+      fixes.push_back({nearest_scan(f.timestamp_s), fix_sigma});
 
   sim::PoseBoundConfig config;
   config.range_sigma_m = scenario.laser.range_noise_m;
   config.bearing_sigma_rad = deg_to_rad(scenario.laser.angle_noise_deg);
   config.max_range_m = scenario.laser.max_range_m;
-  if (!a.range.empty()) config.max_range_m = std::min(config.max_range_m, app::parse_number("--max-range-m", a.range));
+  if (!a.range.empty()) config.max_range_m = std::min(config.max_range_m, app::parse_number("max-range-m", a.range));
   config.laser_in_robot = drive.drive.mounting.laser_in_robot;
   config.odometry = scenario.odometry;
   config.use_scans = !a.no_scans;
   config.use_odometry = !a.no_odometry;
   config.anchor_first = a.anchor_first;
-  const double piece = app::parse_number("--piece-m", a.piece);
+  for (const double gap : app::parse_number_list("pairwise", a.pairs)) {
+    if (gap < 1 || gap != std::floor(gap) || gap > 1e6)
+      throw app::UsageError("option --pairwise: gaps are positive integers, got '" + a.pairs + "'");
+    config.pairwise_gaps.push_back(static_cast<int>(gap));
+  }
+  const double piece = app::parse_number("piece-m", a.piece);
   const sim::Raycaster world(sim::split_segments(sim::world_segments(spec.world), piece), spec.world.circles);
   std::fprintf(stderr, "pose_bound: %s %s drive, seed %s: %zu scans, %zu RTK fixes (sigma %.4f m)\n",
                spec.world.name.c_str(), a.drive.c_str(), a.seed.c_str(), scans.size(), fixes.size(), fix_sigma);
@@ -124,7 +125,7 @@ int run(int argc, char** argv) {
     const io::PoseTable table = io::read_poses(a.poses);
     double sum = 0.0;
     for (const auto& row : table.rows) {
-      const Eigen::Matrix3d& c = r.covariances[nearest_scan(times, row.timestamp_s)];
+      const Eigen::Matrix3d& c = r.covariances[nearest_scan(row.timestamp_s)];
       sum += c(0, 0) + c(1, 1);
     }
     if (!table.rows.empty())
