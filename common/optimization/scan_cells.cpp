@@ -1,0 +1,184 @@
+// Scan adjustment internals: fixed and adaptive cells (scan_cells.hpp).
+#include "optimization/scan_cells.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+#include <utility>
+
+#include "optimization/scan_line_fit.hpp"
+
+namespace umbra::optimization::scan_detail {
+namespace {
+
+std::uint64_t cell_key(const Eigen::Vector2d& q, const Eigen::Vector2d& n, const ScanAdjustmentConfig& c) {
+  const auto ix = static_cast<std::int64_t>(std::floor(q.x() / c.cell_size_m));
+  const auto iy = static_cast<std::int64_t>(std::floor(q.y() / c.cell_size_m));
+  double angle = std::fmod(std::atan2(n.y(), n.x()) - c.normal_bin_offset_deg * M_PI / 180.0 + 2.0 * M_PI, M_PI);
+  if (angle < 0.0) angle += M_PI;  // a line's normal: direction modulo pi
+  const int bins = std::max(1, c.normal_bins);
+  const auto bin = static_cast<std::int64_t>(std::min(bins - 1, static_cast<int>(angle / M_PI * bins)));
+  return (static_cast<std::uint64_t>(ix & 0x1FFFFFF) << 39) ^ (static_cast<std::uint64_t>(iy & 0x1FFFFFF) << 14) ^
+         static_cast<std::uint64_t>(bin);
+}
+
+// Fixed cells: square cells of cell_size_m per normal bin.
+Cells associate(const std::vector<WorldScan>& world, const ScanAdjustmentConfig& c) {
+  std::unordered_map<std::uint64_t, int> index;
+  Cells cells;
+  for (std::size_t k = 0; k < world.size(); ++k)
+    for (std::size_t i = 0; i < world[k].points.size(); ++i) {
+      const auto [it, added] = index.emplace(cell_key(world[k].points[i], world[k].normals[i], c), static_cast<int>(cells.size()));
+      if (added) cells.emplace_back();
+      cells[static_cast<std::size_t>(it->second)].push_back({static_cast<int>(k), static_cast<int>(i)});
+    }
+  return cells;
+}
+
+// ---- Long lines: adaptive cells (ScanAdjustmentConfig::max_cell_size_m) ----
+
+int distinct_frames(const std::vector<Observation>& obs) {
+  int count = 0;
+  for (std::size_t i = 0; i < obs.size(); ++i) count += (i == 0 || obs[i].frame != obs[i - 1].frame) ? 1 : 0;
+  return count;
+}
+
+bool by_frame(const Observation& a, const Observation& b) { return a.frame != b.frame ? a.frame < b.frame : a.point < b.point; }
+
+// The points parted at gaps wider than offset_gap_m along their mean normal (the principal
+// axis of the normals, a direction modulo pi); each part in frame order.
+Cells part_by_offset(const std::vector<WorldScan>& world, const std::vector<Observation>& obs, const ScanAdjustmentConfig& c) {
+  const CellPoints p = gather(world, obs);
+  Eigen::Matrix2d nn = Eigen::Matrix2d::Zero();
+  for (const auto& m : p.normals) nn += m * m.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(nn);
+  const Eigen::Vector2d axis = eig.eigenvectors().col(1);
+  std::vector<std::pair<double, std::size_t>> offset(obs.size());
+  for (std::size_t i = 0; i < obs.size(); ++i) offset[i] = {axis.dot(p.q[i]), i};
+  std::sort(offset.begin(), offset.end());
+  Cells parts(1);
+  for (std::size_t i = 0; i < offset.size(); ++i) {
+    if (i > 0 && offset[i].first - offset[i - 1].first > c.offset_gap_m) parts.emplace_back();
+    parts.back().push_back(obs[offset[i].second]);
+  }
+  for (auto& part : parts) std::sort(part.begin(), part.end(), by_frame);
+  return parts;
+}
+
+// Enough points, from enough frames, for a line.
+bool enough(const std::vector<Observation>& obs, const ScanAdjustmentConfig& c) {
+  return static_cast<int>(obs.size()) >= c.min_points_per_cell && distinct_frames(obs) >= c.min_frames_per_cell;
+}
+
+// The part's points fit one line within their noise (split_rms_sigmas) and do not bend.
+bool one_line(const std::vector<WorldScan>& world, const std::vector<Observation>& part, const ScanAdjustmentConfig& c,
+              CellPoints* p) {
+  Eigen::Vector2d mu, n;
+  const bool line = fit_line(p->q, p->normals, p->variance, c, &mu, &n, false) &&
+                    refit_by_line(world, part, p->q, p->normals, &p->variance, c, &mu, &n, false);
+  return line && mean_chi2(p->q, p->variance, mu, n) <= c.split_rms_sigmas * c.split_rms_sigmas &&
+         !lacks_fit(*p, mu, n, c.split_pieces, c.split_mean_sigmas, c.split_floor_m);
+}
+
+// One cell (lower-left `corner`, side `size`) of one normal bin: each part of its points
+// that fits one line within the noise is a line; the others are split into four.
+void split_cell(const std::vector<WorldScan>& world, const std::vector<Observation>& obs, const Eigen::Vector2d& corner,
+                double size, const ScanAdjustmentConfig& c, Cells* out) {
+  if (!enough(obs, c)) return;
+  for (auto& part : part_by_offset(world, obs, c)) {
+    if (!enough(part, c)) continue;
+    CellPoints p = gather(world, part);
+    if (one_line(world, part, c, &p)) {
+      out->push_back(std::move(part));
+      continue;
+    }
+    const double half = 0.5 * size;
+    if (half < c.cell_size_m * (1.0 - 1e-9)) continue;  // the smallest cell, and still no line
+    std::vector<Observation> quarter[4];
+    for (std::size_t i = 0; i < part.size(); ++i) {
+      const int ix = p.q[i].x() - corner.x() >= half ? 1 : 0, iy = p.q[i].y() - corner.y() >= half ? 1 : 0;
+      quarter[2 * iy + ix].push_back(part[i]);
+    }
+    for (int k = 0; k < 4; ++k)
+      split_cell(world, quarter[k], corner + half * Eigen::Vector2d(k % 2, k / 2), half, c, out);
+  }
+}
+
+Cells adaptive_cells(const std::vector<WorldScan>& world, const ScanAdjustmentConfig& c) {
+  ScanAdjustmentConfig root = c;
+  root.cell_size_m = c.max_cell_size_m;
+  std::unordered_map<std::uint64_t, int> index;
+  Cells roots;
+  std::vector<Eigen::Vector2d> corners;
+  for (std::size_t k = 0; k < world.size(); ++k)
+    for (std::size_t i = 0; i < world[k].points.size(); ++i) {
+      const Eigen::Vector2d& q = world[k].points[i];
+      const auto [it, added] = index.emplace(cell_key(q, world[k].normals[i], root), static_cast<int>(roots.size()));
+      if (added) {
+        roots.emplace_back();
+        corners.emplace_back(std::floor(q.x() / c.max_cell_size_m) * c.max_cell_size_m,
+                             std::floor(q.y() / c.max_cell_size_m) * c.max_cell_size_m);
+      }
+      roots[static_cast<std::size_t>(it->second)].push_back({static_cast<int>(k), static_cast<int>(i)});
+    }
+  Cells out;
+  for (std::size_t r = 0; r < roots.size(); ++r) split_cell(world, roots[r], corners[r], c.max_cell_size_m, c, &out);
+  return out;
+}
+
+// The frames a cell keeps (ascending): all when few, else max_frames spread evenly over them.
+std::vector<int> kept_frames(const std::vector<Observation>& obs, int max_frames) {
+  std::vector<int> frames;
+  for (const auto& o : obs)
+    if (frames.empty() || frames.back() != o.frame) frames.push_back(o.frame);  // obs are in frame order
+  if (max_frames <= 0 || static_cast<int>(frames.size()) <= max_frames) return frames;
+  std::vector<int> kept;
+  const double step = static_cast<double>(frames.size() - 1) / static_cast<double>(max_frames - 1);
+  for (int m = 0; m < max_frames; ++m) kept.push_back(frames[static_cast<std::size_t>(std::lround(m * step))]);
+  kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
+  return kept;
+}
+
+// The members of `obs` whose frame is in `frames` (ascending), in their order.
+std::vector<Observation> kept_members(const std::vector<Observation>& obs, const std::vector<int>& frames) {
+  std::vector<Observation> used;
+  for (const auto& o : obs)
+    if (std::binary_search(frames.begin(), frames.end(), o.frame)) used.push_back(o);
+  return used;
+}
+
+}  // namespace
+
+Cells make_cells(const std::vector<WorldScan>& world, const ScanAdjustmentConfig& c) {
+  return c.max_cell_size_m > c.cell_size_m ? adaptive_cells(world, c) : associate(world, c);
+}
+
+bool fit_cell(const std::vector<WorldScan>& world, const std::vector<Observation>& obs, const ScanAdjustmentConfig& c,
+              CellLine* out) {
+  out->frames = kept_frames(obs, c.max_frames_per_cell);
+  if (static_cast<int>(out->frames.size()) < c.min_frames_per_cell) return false;
+  out->used = kept_members(obs, out->frames);
+  if (static_cast<int>(out->used.size()) < c.min_points_per_cell) return false;
+  CellPoints& p = out->points;
+  p = gather(world, out->used);
+  return fit_line(p.q, p.normals, p.variance, c, &out->mu, &out->n, rms_test(c)) &&
+         refit_by_line(world, out->used, p.q, p.normals, &p.variance, c, &out->mu, &out->n, rms_test(c));
+}
+
+Cells inliers_only(const std::vector<WorldScan>& world, const Cells& cells, const ScanAdjustmentConfig& c) {
+  Cells out;
+  for (const auto& obs : cells) {
+    CellLine line;
+    if (!fit_cell(world, obs, c, &line)) continue;
+    std::vector<Observation> kept;
+    for (std::size_t i = 0; i < line.used.size(); ++i)
+      if (std::abs(line.n.dot(line.points.q[i] - line.mu)) <= c.robust_scale * std::sqrt(line.points.variance[i]))
+        kept.push_back(line.used[i]);
+    if (static_cast<int>(kept.size()) >= c.min_points_per_cell) out.push_back(std::move(kept));
+  }
+  return out;
+}
+
+}  // namespace umbra::optimization::scan_detail
