@@ -36,8 +36,8 @@ struct ScanAdjustmentConfig {
   double point_sigma_m = 0.03;         ///< one point's distance to its line, 1 sigma (with no noise model)
   /// The laser's noise per point (0, 0: every point point_sigma_m): a point at range r sits
   /// range_noise along its ray and r bearing_noise across it, so its distance to a line of
-  /// normal n has variance range^2 cos^2 + (r bearing)^2 sin^2 of the ray's incidence,
-  /// plus point_sigma_m^2 for the wall's own roughness.
+  /// normal n has variance range^2 cos^2 + (r bearing)^2 sin^2 of the ray's incidence
+  /// (core/laser_noise.hpp), plus point_sigma_m^2 for the wall's own roughness.
   double point_range_noise_m = 0.0;
   double point_bearing_noise_deg = 0.0;
   double robust_scale = 3.0;           ///< Cauchy kernel on the point residuals [sigma]

@@ -1,19 +1,15 @@
 // Scan adjustment internals: the scans placed in the map frame (scan_world.hpp).
 #include "optimization/scan_world.hpp"
 
-#include <algorithm>
-#include <cmath>
+#include "core/angles.hpp"
+#include "core/laser_noise.hpp"
 
 namespace umbra::optimization::scan_detail {
 
 double point_variance(const Eigen::Vector2d& p, const Eigen::Vector2d& n, const ScanAdjustmentConfig& c) {
-  const double base = c.point_sigma_m * c.point_sigma_m;
-  const double r = p.norm();
-  if (!(r > 0.0) || (c.point_range_noise_m <= 0.0 && c.point_bearing_noise_deg <= 0.0)) return base;
-  const double cos_inc = std::abs(n.dot(p) / r);
-  const double sin2 = std::max(0.0, 1.0 - cos_inc * cos_inc);
-  const double b = r * c.point_bearing_noise_deg * M_PI / 180.0;
-  return base + c.point_range_noise_m * c.point_range_noise_m * cos_inc * cos_inc + b * b * sin2;
+  const double base = c.point_sigma_m * c.point_sigma_m;  // the wall's own roughness
+  if (!(p.squaredNorm() > 0.0) || (c.point_range_noise_m <= 0.0 && c.point_bearing_noise_deg <= 0.0)) return base;
+  return base + laser_point_variance(p, n, c.point_range_noise_m, deg_to_rad(c.point_bearing_noise_deg));
 }
 
 std::vector<WorldScan> place_scans(const std::vector<const ScanPoints*>& scans, const std::vector<Pose2>& poses,

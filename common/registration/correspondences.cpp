@@ -2,27 +2,21 @@
 #include <cmath>
 
 #include "core/angles.hpp"
+#include "core/laser_noise.hpp"
 #include "registration/icp_steps.hpp"
 
 namespace umbra::registration {
 
 namespace {
 
-// Variance along the normal n of a point at `ray` from its sensor: range noise along the
-// ray, bearing noise times the range across it. Rays start at the robot origin (scans are
-// in the robot frame; the laser's mounting offset is neglected).
-double along_normal_variance(const Eigen::Vector2d& ray, const Eigen::Vector2d& n, double sr, double sb) {
-  const double r2 = ray.squaredNorm();
-  const double c2 = r2 > 0.0 ? std::pow(n.dot(ray), 2) / r2 : 1.0;
-  return sr * sr * c2 + r2 * sb * sb * (1.0 - c2);
-}
-
 // Sigma of the point-to-line residual of a source point (its ray `source_ray`, rotated
-// into the reference frame) against reference point r with normal n; at least one range
-// sigma (at grazing incidence the range noise alone would claim a line known exactly).
+// into the reference frame) against reference point r with normal n: both points' noise
+// (rays start at the robot origin: scans are in the robot frame; the laser's mounting
+// offset is neglected), and at least one range sigma (at grazing incidence the range
+// noise alone would claim a line known exactly).
 double residual_sigma(const Eigen::Vector2d& source_ray, const Eigen::Vector2d& r, const Eigen::Vector2d& n,
                       double sr, double sb) {
-  const double var = along_normal_variance(source_ray, n, sr, sb) + along_normal_variance(r, n, sr, sb);
+  const double var = laser_point_variance(source_ray, n, sr, sb) + laser_point_variance(r, n, sr, sb);
   return std::sqrt(std::max({var, sr * sr, 1e-12}));
 }
 

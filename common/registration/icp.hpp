@@ -61,8 +61,8 @@ struct IcpConfig {
   /// The laser's own noise per point (point_to_line): each pair's residual is weighed by
   /// the variance the range and bearing noise give it along the reference normal, for
   /// both points (a point at range r: range_noise^2 along its ray, (r bearing_noise)^2
-  /// across it; the reference point's ray taken from the reference frame's origin), like
-  /// generalized ICP's per-point covariances. The M-estimator then sees residuals in
+  /// across it, core/laser_noise.hpp; the reference point's ray taken from the reference
+  /// frame's origin), like generalized ICP's per-point covariances. The M-estimator then sees residuals in
   /// sigmas. Both 0: every pair alike (the paper). With a bearing noise, far points at
   /// grazing incidence carry what they are worth and the covariance follows.
   double point_range_noise_m = 0.0;

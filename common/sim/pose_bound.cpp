@@ -8,6 +8,8 @@
 #include <map>
 #include <utility>
 
+#include "core/laser_noise.hpp"
+
 namespace umbra::sim {
 namespace {
 
@@ -62,8 +64,6 @@ void add_scans(const Raycaster& world, const std::vector<BoundScan>& scans, cons
                Eigen::MatrixXd* info, PoseInformation* out) {
   std::vector<std::vector<Observation<2>>> lines(world.segments().size());
   std::vector<std::vector<Observation<3>>> circles(world.circles().size());
-  const double var_r = config.range_sigma_m * config.range_sigma_m;
-  const double var_b = config.bearing_sigma_rad * config.bearing_sigma_rad;
   for (std::size_t i = 0; i < scans.size(); ++i) {
     const Pose2 laser = scans[i].robot_pose * config.laser_in_robot;
     const Eigen::Vector2d origin = laser.translation(), robot = scans[i].robot_pose.translation();
@@ -81,8 +81,7 @@ void add_scans(const Raycaster& world, const std::vector<BoundScan>& scans, cons
       } else {
         n = (x - world.circles()[hit.index].center).normalized();
       }
-      const double along = n.dot(u), across = n.dot(perp(u));
-      const double var = var_r * along * along + hit.range_m * hit.range_m * var_b * across * across;
+      const double var = laser_point_variance(hit.range_m * u, n, config.range_sigma_m, config.bearing_sigma_rad);
       const double w = 1.0 / std::max(var, 1e-12);
       const Eigen::Vector3d jp(n.x(), n.y(), n.dot(perp(x - robot)));
       const auto r = static_cast<Eigen::Index>(3 * i);
