@@ -45,7 +45,12 @@ int distinct_frames(const std::vector<Observation>& obs) {
   return count;
 }
 
-bool by_frame(const Observation& a, const Observation& b) { return a.frame != b.frame ? a.frame < b.frame : a.point < b.point; }
+// Frame order (a function object, so that the sort inlines it).
+struct ByFrame {
+  bool operator()(const Observation& a, const Observation& b) const {
+    return a.frame != b.frame ? a.frame < b.frame : a.point < b.point;
+  }
+};
 
 // The points parted at gaps wider than offset_gap_m along their mean normal (the principal
 // axis of the normals, a direction modulo pi); each part in frame order.
@@ -63,7 +68,7 @@ Cells part_by_offset(const std::vector<WorldScan>& world, const std::vector<Obse
     if (i > 0 && offset[i].first - offset[i - 1].first > c.offset_gap_m) parts.emplace_back();
     parts.back().push_back(obs[offset[i].second]);
   }
-  for (auto& part : parts) std::sort(part.begin(), part.end(), by_frame);
+  for (auto& part : parts) std::sort(part.begin(), part.end(), ByFrame{});
   return parts;
 }
 
