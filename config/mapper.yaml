@@ -318,7 +318,7 @@ network:
     sigma_rotation_deg: 2.0
   scan_adjustment:
     # after the final solve, fit the map frames' scans to each other directly (lines per cell, all poses at once) (true | false)
-    enabled: false
+    enabled: true
     # square cells, each holding one piece of wall ... [m] ([0.05, 100.0])
     cell_size_m: 1.0
     # ... per normal direction over 180 deg [bins] ([1.0, 180.0])
@@ -328,7 +328,7 @@ network:
     # ... nor one with fewer points [points] ([3.0, 1e+05])
     min_points_per_cell: 6
     # at most this many frames per cell, spread over those that saw it (0: all) [frames] ([0.0, 1e+05])
-    max_frames_per_cell: 60
+    max_frames_per_cell: 0
     # a cell whose points lie farther from their line (RMS) is no straight wall [m] ([0.0, 10.0])
     max_line_rms_m: 0.06
     # one point's distance to its line, 1 sigma [m] ([1e-04, 10.0])
@@ -339,12 +339,12 @@ network:
     point_bearing_noise_deg: 0.0
     # Cauchy kernel on the point residuals [sigma] ([0.1, 1000.0])
     robust_scale: 3.0
-    # rounds of linearisation and damped solve [count] ([1.0, 1000.0])
-    max_rounds: 5
-    # the points go to cells afresh every this many rounds [count] ([1.0, 1000.0])
-    reassociate_rounds: 5
+    # rounds of linearisation and damped solve per association of the points to cells [count] ([1.0, 1000.0])
+    max_rounds: 15
+    # the points go to cells this many times: at the solved map, then afresh at the adjusted one (more drift further) [count] ([1.0, 100.0])
+    associations: 2
     # long lines: cells start this large and split in four while their points fit no line (0: fixed cells) [m] ([0.0, 1000.0])
-    max_cell_size_m: 0.0
+    max_cell_size_m: 64.0
     # ... a cell is split when its points' RMS distance to their line exceeds this many of their own sigmas [sigma] ([0.5, 100.0])
     split_rms_sigmas: 1.2
     # a cell's points part into separate lines at gaps this wide along their normal [m] ([0.01, 100.0])
@@ -356,7 +356,7 @@ network:
     # ... plus this [m] ([0.0, 1.0])
     split_floor_m: 0.005
     # each point's variance along its line's normal, not along its own noisy normal (true | false)
-    variance_from_line: false
+    variance_from_line: true
     # the normal bins' first edge from the x axis [deg] ([-180.0, 180.0])
     normal_bin_offset_deg: 0.0
     # measure every return of each map frame (to the laser's max range) against the lines, not only the preprocessed points (true | false)

@@ -92,9 +92,9 @@ std::string format_summary(const CollectedDrive& d, const mapping::MappingResult
            r->outliers_dropped);
   if (r->scan_adjustment.rounds > 0 || !r->scan_adjustment.message.empty()) {
     const auto& a = r->scan_adjustment;
-    s += a.ok ? format("  scans      adjusted to each other: %d rounds%s, %d lines, %ld point residuals, RMS %.1f -> %.1f mm, "
-                       "last step %.1f mm; lines %.1f m long on average, %ld returns joined\n",
-                       a.rounds, a.converged ? " (converged)" : "", a.cells, a.points, 1000.0 * a.rms_first_m,
+    s += a.ok ? format("  scans      adjusted to each other: %d rounds over %d associations%s, %d lines, %ld point residuals, "
+                       "RMS %.1f -> %.1f mm, last step %.1f mm; lines %.1f m long on average, %ld returns joined\n",
+                       a.rounds, a.associations, a.converged ? " (converged)" : "", a.cells, a.points, 1000.0 * a.rms_first_m,
                        1000.0 * a.rms_last_m, 1000.0 * a.max_step_m, a.mean_line_length_m, a.returns_used)
               : "  scans      not adjusted: " + a.message + "\n";
   }

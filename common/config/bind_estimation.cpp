@@ -314,8 +314,10 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
         "the laser's range sigma per point (with point_bearing_noise_deg; both 0: every point point_sigma_m)");
   p.add(k + "scan_adjustment.point_bearing_noise_deg", &a.point_bearing_noise_deg, {0.0, 5.0}, "deg", "the laser's bearing sigma per point");
   p.add(k + "scan_adjustment.robust_scale", &a.robust_scale, {0.1, 1000.0}, "sigma", "Cauchy kernel on the point residuals");
-  p.add(k + "scan_adjustment.max_rounds", &a.max_rounds, {1, 1000}, "count", "rounds of linearisation and damped solve");
-  p.add(k + "scan_adjustment.reassociate_rounds", &a.reassociate_rounds, {1, 1000}, "count", "the points go to cells afresh every this many rounds");
+  p.add(k + "scan_adjustment.max_rounds", &a.max_rounds, {1, 1000}, "count",
+        "rounds of linearisation and damped solve per association of the points to cells");
+  p.add(k + "scan_adjustment.associations", &a.associations, {1, 100}, "count",
+        "the points go to cells this many times: at the solved map, then afresh at the adjusted one (more drift further)");
   p.add(k + "scan_adjustment.max_cell_size_m", &a.max_cell_size_m, {0.0, 1000.0}, "m",
         "long lines: cells start this large and split in four while their points fit no line (0: fixed cells)");
   p.add(k + "scan_adjustment.split_rms_sigmas", &a.split_rms_sigmas, {0.5, 100.0}, "sigma",

@@ -230,12 +230,16 @@ void Builder::adjust_scans() {
   std::vector<const ScanPoints*> scans(static_cast<std::size_t>(network_.size()), nullptr);
   std::vector<const std::vector<Eigen::Vector2d>*> returns(scans.size(), nullptr);
   for (int k = 0; k < network_.size(); ++k)
-    if (role(k) != Role::kGhost && !network_.frame(k).scan.empty()) {
+    if (role(k) != Role::kGhost && !network_.frame(k).scan.empty()) {  // a streamed build may have freed a visitor's
       scans[static_cast<std::size_t>(k)] = &network_.frame(k).scan;
       returns[static_cast<std::size_t>(k)] = &network_.frame(k).returns;
     }
-  result_.scan_adjustment =
-      optimization::adjust_scans(graph, scans, fixed, config_.scan_adjustment, working_optimizer(true), returns);
+  optimization::ScanAdjustmentConfig adjustment = config_.scan_adjustment;
+  if (!(adjustment.point_range_noise_m > 0.0) && !(adjustment.point_bearing_noise_deg > 0.0)) {
+    adjustment.point_range_noise_m = config_.icp.point_range_noise_m;  // the laser's noise as ICP weighs it
+    adjustment.point_bearing_noise_deg = config_.icp.point_bearing_noise_deg;
+  }
+  result_.scan_adjustment = optimization::adjust_scans(graph, scans, fixed, adjustment, working_optimizer(true), returns);
   if (!result_.scan_adjustment.ok) return;
   for (int k = 0; k < network_.size(); ++k) network_.pose(k) = result_.scan_adjustment.poses[static_cast<std::size_t>(k)];
   if (result_.final_solve.poses.size() == result_.scan_adjustment.poses.size())

@@ -21,18 +21,19 @@ namespace {
 
 using namespace scan_detail;
 
-// The nodes held: `fixed`, or node 0 when nothing else holds the graph.
+// The nodes held: `fixed`, and node 0 when no absolute constraint holds the graph (the map
+// stays in the frame of its first pose, as the pose graph's solve leaves it).
 std::vector<bool> held_nodes(const PoseGraph& graph, const std::vector<bool>& fixed) {
   const int n = graph.num_nodes();
   std::vector<bool> held(static_cast<std::size_t>(n), false);
   for (std::size_t k = 0; k < fixed.size() && k < held.size(); ++k) held[k] = fixed[k];
-  if (!graph.has_absolute_constraints() && std::none_of(held.begin(), held.end(), [](bool b) { return b; }) && n > 0)
-    held[0] = true;
+  if (!graph.has_absolute_constraints() && n > 0) held[0] = true;
   return held;
 }
 
-// The rounds of adjust_scans: linearise, eliminate, a damped step; the points go to cells
-// afresh every reassociate_rounds rounds.
+// The rounds of adjust_scans: linearise, eliminate, a damped step. The points go to cells
+// `associations` times: at the poses given, then afresh at the adjusted poses; between, the
+// same cells (a fixed cost the damped steps descend to convergence or max_rounds).
 class Rounds {
  public:
   Rounds(const PoseGraph& graph, const std::vector<const ScanPoints*>& scans,
@@ -45,17 +46,14 @@ class Rounds {
   }
 
   void run() {
-    const int every = std::max(1, config_.reassociate_rounds);
-    for (int round = 1; round <= config_.max_rounds; ++round) {
-      // Between re-associations the same cells: a smooth cost the damped steps can descend.
-      if ((round - 1) % every == 0) reassociate();
+    int round = 0;
+    for (int a = 0; a < std::max(1, config_.associations); ++a) {
+      reassociate();
       bool small = false;
-      if (!one_round(round, &small)) return;
-      if (small && round % every == 0) {  // converged on fresh cells
-        result_.converged = true;
-        break;
-      }
-      if (small) round = (round / every + 1) * every;
+      for (int r = 0; r < config_.max_rounds && !small; ++r)
+        if (!one_round(++round, &small)) return;
+      result_.converged = small;  // on the last association's cells
+      result_.associations = a + 1;
     }
     result_.ok = true;
   }

@@ -24,12 +24,12 @@
 namespace umbra::optimization {
 
 struct ScanAdjustmentConfig {
-  bool enabled = false;
+  bool enabled = true;
   double cell_size_m = 1.0;            ///< square cells of the map frame
   int normal_bins = 8;                 ///< cells are split by normal direction over 180 deg
   int min_frames_per_cell = 3;         ///< a cell fewer frames saw holds no line
   int min_points_per_cell = 6;
-  int max_frames_per_cell = 60;        ///< frames beyond this (spread over the observers) are left out of a cell
+  int max_frames_per_cell = 0;         ///< frames beyond this (spread over the observers) are left out of a cell
   double max_line_rms_m = 0.06;        ///< a cell whose points lie farther from their line (RMS) is no straight wall
   double max_normal_rms_deg = 90.0;    ///< ... nor one whose points' normals turn from its line's by more (RMS; a trunk's arc)
   double max_range_m = 1000.0;         ///< points farther from their frame are left out
@@ -41,8 +41,14 @@ struct ScanAdjustmentConfig {
   double point_range_noise_m = 0.0;
   double point_bearing_noise_deg = 0.0;
   double robust_scale = 3.0;           ///< Cauchy kernel on the point residuals [sigma]
-  int max_rounds = 5;                  ///< rounds of linearisation and damped solve
-  int reassociate_rounds = 5;          ///< the points go to cells afresh every this many rounds
+  int max_rounds = 15;                 ///< rounds of linearisation and damped solve per association
+  /// The points go to cells this many times: at the solved map's poses, then afresh at the
+  /// adjusted ones (lines the map's own errors had cut can form). Each association's cells
+  /// stay fixed while its rounds converge. More associations are not better: lines made at
+  /// the current poses are the ones those poses fit, so every re-association lets whatever
+  /// else pulls the poses (the odometry) move them a little further (acapulco 0.23 m after
+  /// 2 associations, 0.37 m after 20).
+  int associations = 2;
   double convergence_translation_m = 1e-4;
   double convergence_heading_rad = 1e-5;
   /// Long lines (BALM's adaptive voxelisation): with max_cell_size_m > cell_size_m the
@@ -51,7 +57,7 @@ struct ScanAdjustmentConfig {
   /// above split_rms_sigmas) is split into four, down to cell_size_m. Within a cell the
   /// points are first parted at gaps wider than offset_gap_m along the line's normal (the
   /// two walls of a street share a normal bin). 0: fixed cells of cell_size_m.
-  double max_cell_size_m = 0.0;
+  double max_cell_size_m = 64.0;
   double split_rms_sigmas = 1.2;
   double offset_gap_m = 0.5;
   /// ... and split when one of split_pieces equal pieces along its line lies off the line:
@@ -62,7 +68,7 @@ struct ScanAdjustmentConfig {
   double split_floor_m = 0.005;
   /// Each point's variance along its line's normal (refitted once) instead of along its own
   /// normal, whose noise would weigh it by its own error.
-  bool variance_from_line = false;
+  bool variance_from_line = true;
   /// The normal bins' first edge (0: the x axis, so that walls along the axes sit on edges).
   double normal_bin_offset_deg = 0.0;
   /// Far returns: every return of each frame (adjust_scans' `returns`) is measured against
@@ -87,6 +93,7 @@ struct ScanAdjustmentResult {
   double max_step_m = 0.0;   ///< largest translation of a pose in the last round
   double mean_line_length_m = 0.0;  ///< mean extent of the lines along themselves, last association
   long returns_used = 0;            ///< returns joined to a line at the last association (use_returns)
+  int associations = 0;             ///< times the points went to cells
 };
 
 /// The scans' joint cost at `poses` (each cell's line fitted to its points by principal

@@ -86,11 +86,15 @@ void expect_same_map(const MappingResult& a, const MappingResult& b) {
 // (keeping no revisit's scan for the self-check).
 TEST(StreamedBuild, GivesTheMapOfTheFramesInMemoryAndFreesTheFramesNotKept) {
   const Drive d = make_drive(17, 0, 100000);
-  const MappingResult in_memory = build_map(d.frames, d.gps, MappingConfig{});
+  // The scan adjustment uses the visitors' scans while they are in memory, and this build
+  // frees them: the network and its solve are what must agree.
+  MappingConfig config;
+  config.scan_adjustment.enabled = false;
+  const MappingResult in_memory = build_map(d.frames, d.gps, config);
   CountingFeed feed(d.frames);
   StreamLayout layout;
   layout.max_revisit_scans = 0;  // none kept for the self-check
-  const MappingResult r = build_map(feed, d.gps, {}, layout, MappingConfig{});
+  const MappingResult r = build_map(feed, d.gps, {}, layout, config);
   expect_same_map(in_memory, r);
   // The in-memory build kept every revisit's scan (fewer than 5000) for the self-check.
   ASSERT_EQ(in_memory.revisit_keyframes.size(), in_memory.revisits);

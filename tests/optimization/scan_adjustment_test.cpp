@@ -57,6 +57,18 @@ ScanPoints scan_at(const Pose2& pose, const std::vector<Segment>& world, double 
   return s;
 }
 
+// The first design's settings: fixed 1 m cells, each point's variance along its own normal,
+// at most 60 frames per cell, the points to cells afresh every 5 rounds (6 times).
+ScanAdjustmentConfig fixed_cells_config() {
+  ScanAdjustmentConfig config;
+  config.max_cell_size_m = 0.0;
+  config.variance_from_line = false;
+  config.max_frames_per_cell = 60;
+  config.max_rounds = 5;
+  config.associations = 6;
+  return config;
+}
+
 TEST(ScanAdjustment, StraightensABentCorridor) {
   std::mt19937 rng(7);
   const auto world = corridor();
@@ -78,9 +90,8 @@ TEST(ScanAdjustment, StraightensABentCorridor) {
                        Eigen::Matrix2d::Identity() * 4e-4);
   std::vector<const ScanPoints*> ptrs;
   for (const auto& s : scans) ptrs.push_back(&s);
-  ScanAdjustmentConfig config;
+  ScanAdjustmentConfig config = fixed_cells_config();
   config.point_sigma_m = 0.01;
-  config.max_rounds = 30;
   const ScanAdjustmentResult r = adjust_scans(graph, ptrs, std::vector<bool>(truth.size(), false), config);
   ASSERT_TRUE(r.ok) << r.message;
   double worst = 0.0, worst_h = 0.0;
@@ -151,9 +162,8 @@ Errors adjust(const LongCorridor& c, const ScanAdjustmentConfig& config, bool wi
 }
 
 ScanAdjustmentConfig corridor_config() {
-  ScanAdjustmentConfig config;
+  ScanAdjustmentConfig config = fixed_cells_config();
   config.point_sigma_m = 0.01;
-  config.max_rounds = 30;
   config.max_frames_per_cell = 0;
   return config;
 }
@@ -190,6 +200,29 @@ TEST(ScanAdjustment, FarReturnsJoinTheLinesOfTheNearPoints) {
   EXPECT_LT(returns_error.mean_m, 0.7 * near_error.mean_m) << "near points " << near_error.mean_m << " m, all returns " << returns_error.mean_m;
   EXPECT_LT(returns_error.worst_m, 0.7 * near_error.worst_m) << "near points " << near_error.worst_m << " m, all returns " << returns_error.worst_m;
   EXPECT_LT(returns_error.worst_m, 0.02);
+}
+
+// The default: long lines, the points to cells twice (at the poses given, then at the
+// adjusted ones), each association's fixed cells descended to convergence. Its result is
+// then the same however many rounds are allowed: nothing keeps moving the poses (the old
+// re-association every few rounds drifted on the acapulco drive with every round).
+TEST(ScanAdjustment, TheDefaultConvergesOnTwoAssociationsWhateverTheRoundLimit) {
+  const LongCorridor c = long_corridor(60.0);
+  ScanAdjustmentConfig config;
+  config.point_sigma_m = 0.01;
+  ScanAdjustmentResult limited, generous;
+  const Errors e = adjust(c, config, false, &limited);
+  config.max_rounds = 60;
+  adjust(c, config, false, &generous);
+  ASSERT_TRUE(limited.ok && generous.ok) << limited.message << generous.message;
+  EXPECT_EQ(limited.associations, 2);
+  EXPECT_TRUE(limited.converged) << limited.rounds << " rounds";
+  EXPECT_LE(limited.rounds, 2 * ScanAdjustmentConfig{}.max_rounds);
+  double moved = 0.0;
+  for (std::size_t k = 0; k < c.truth.size(); ++k)
+    moved = std::max(moved, translation_distance(limited.poses[k], generous.poses[k]));
+  EXPECT_LT(moved, 1e-3);
+  EXPECT_LT(e.worst_m, 0.03);
 }
 
 }  // namespace
