@@ -36,15 +36,21 @@ TEST(Preprocess, CleanRoomKeepsNearlyEveryPointWithCorrectNormals) {
   EXPECT_GT(checked, 10);
 }
 
-TEST(Preprocess, FoliageClustersAreRemoved) {
+// The room seen from its centre, a 40-beam sector replaced by a bush: returns scattered 1 m
+// in depth around 3 m.
+LaserScan scan_with_bush() {
   auto world = room_world();
   LaserSpec spec;
   spec.range_noise_m = 0.01;
   LaserScan scan = make_scan(world, Pose2(), spec, 3);
-  // Replace a 40-beam sector with a bush: returns scattered 1 m in depth around 3 m.
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> depth(2.5, 3.5);
   for (int i = 150; i < 190; ++i) scan.ranges_m[static_cast<std::size_t>(i)] = static_cast<float>(depth(rng));
+  return scan;
+}
+
+TEST(Preprocess, FoliageClustersAreRemoved) {
+  const LaserScan scan = scan_with_bush();
   const PreprocessResult r = preprocess(scan, SensorMounting{}, PreprocessConfig{});
   // Almost all of the bush goes (a short run of beams whose random depths happen to
   // agree can survive, as it would on a real bush); the wall behind it does not.
@@ -65,13 +71,7 @@ TEST(Preprocess, FoliageClustersAreRemoved) {
 
 // keep_returns: every return but the foliage clusters' (the bush), the kept points among them.
 TEST(Preprocess, ReturnsKeepAllButFoliage) {
-  auto world = room_world();
-  LaserSpec spec;
-  spec.range_noise_m = 0.01;
-  LaserScan scan = make_scan(world, Pose2(), spec, 3);
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> depth(2.5, 3.5);
-  for (int i = 150; i < 190; ++i) scan.ranges_m[static_cast<std::size_t>(i)] = static_cast<float>(depth(rng));
+  const LaserScan scan = scan_with_bush();
   const PreprocessResult plain = preprocess(scan, SensorMounting{}, PreprocessConfig{});
   EXPECT_TRUE(plain.returns.empty());
   PreprocessConfig config;
