@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/angles.hpp"
+#include "eval/rigid_fit.hpp"
 #include "io/map_file.hpp"
 #include "io/pose_file.hpp"
 #include "optimization/scan_adjustment.hpp"
@@ -29,21 +30,15 @@ bool pose_at(const umbra::Trajectory& t, double s, umbra::Pose2* out) {
   return true;
 }
 
-// RMS of |a_k - (R b_k + t)| after the best rigid fit of b to a (positions).
-double rigid_rms(const std::vector<umbra::Pose2>& a, const std::vector<umbra::Pose2>& b) {
-  Eigen::Vector2d ma = Eigen::Vector2d::Zero(), mb = Eigen::Vector2d::Zero();
-  for (std::size_t k = 0; k < a.size(); ++k) ma += a[k].translation(), mb += b[k].translation();
-  ma /= static_cast<double>(a.size()), mb /= static_cast<double>(b.size());
-  double sxx = 0, sxy = 0;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    const Eigen::Vector2d u = b[k].translation() - mb, v = a[k].translation() - ma;
-    sxx += u.dot(v), sxy += u.x() * v.y() - u.y() * v.x();
-  }
-  const double th = std::atan2(sxy, sxx);
-  const Eigen::Rotation2Dd rot(th);
-  double sum = 0;
-  for (std::size_t k = 0; k < a.size(); ++k) sum += (a[k].translation() - ma - rot * (b[k].translation() - mb)).squaredNorm();
-  return std::sqrt(sum / static_cast<double>(a.size()));
+std::vector<Eigen::Vector2d> positions(const std::vector<umbra::Pose2>& poses) {
+  std::vector<Eigen::Vector2d> out;
+  for (const auto& p : poses) out.push_back(p.translation());
+  return out;
+}
+
+// The best rigid fit of b's positions onto a's (eval::fit_rigid_2d).
+umbra::eval::RigidFitResult fit(const std::vector<umbra::Pose2>& a, const std::vector<umbra::Pose2>& b) {
+  return umbra::eval::fit_rigid_2d(positions(b), positions(a));
 }
 
 void print(const char* label, const umbra::optimization::ScanCost& c) {
@@ -120,24 +115,9 @@ int main(int argc, char** argv) {
     // The cost on the way from the map's poses (t = 0) to the truth's (t = 1), relative
     // motion interpolated after the rigid fit of the map onto the truth, cells fixed.
     {
-      // rigid fit est -> truth frame
-      Eigen::Vector2d ma = Eigen::Vector2d::Zero(), mb = Eigen::Vector2d::Zero();
-      for (std::size_t k = 0; k < truth.size(); ++k) ma += truth[k].translation(), mb += est[k].translation();
-      ma /= static_cast<double>(truth.size()), mb /= static_cast<double>(truth.size());
-      double sxx = 0, sxy = 0;
-      for (std::size_t k = 0; k < truth.size(); ++k) {
-        const Eigen::Vector2d u = est[k].translation() - mb, v = truth[k].translation() - ma;
-        sxx += u.dot(v), sxy += u.x() * v.y() - u.y() * v.x();
-      }
-      const double th = std::atan2(sxy, sxx);
-      const umbra::Pose2 shift = umbra::Pose2(ma.x(), ma.y(), th) * umbra::Pose2(-mb.x(), -mb.y(), 0.0).inverse().inverse();
+      const umbra::Pose2 onto_truth = fit(truth, est).transform;
       std::vector<umbra::Pose2> fitted(est.size());
-      const Eigen::Rotation2Dd rot(th);
-      for (std::size_t k = 0; k < est.size(); ++k) {
-        const Eigen::Vector2d p = ma + rot * (est[k].translation() - mb);
-        fitted[k] = umbra::Pose2(p.x(), p.y(), umbra::wrap_angle(est[k].heading + th));
-      }
-      (void)shift;
+      for (std::size_t k = 0; k < est.size(); ++k) fitted[k] = onto_truth * est[k];
       for (int by = 0; by < 2; ++by) {
         std::printf("cost from the map (t 0) to the truth (t 1), cells by the %s:", by ? "truth" : "map");
         const double base = umbra::optimization::scan_cost(scans, fitted, config, by ? &truth : &fitted).robust_cost;
@@ -169,7 +149,7 @@ int main(int argc, char** argv) {
       const auto r = umbra::optimization::adjust_scans(g, scans, fixed, ac);
       std::printf("adjusted from %-12s ok %d rounds %d converged %d last step %.1f mm rms %.2f -> %.2f mm: rigid-fit RMS to truth %.3f m (before %.3f m)\n",
                   from_truth ? "the truth" : "the map", r.ok, r.rounds, r.converged, 1000 * r.max_step_m, 1000 * r.rms_first_m,
-                  1000 * r.rms_last_m, rigid_rms(r.poses, truth), rigid_rms(from_truth ? truth : est, truth));
+                  1000 * r.rms_last_m, fit(truth, r.poses).rms_after_m, fit(truth, from_truth ? truth : est).rms_after_m);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "scan_cost: %s\n", e.what());
