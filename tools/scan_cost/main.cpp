@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,7 @@
 #include "eval/rigid_fit.hpp"
 #include "io/map_file.hpp"
 #include "io/pose_file.hpp"
+#include "network_start.hpp"
 #include "optimization/scan_adjustment.hpp"
 
 namespace {
@@ -44,6 +47,33 @@ umbra::eval::RigidFitResult fit(const std::vector<umbra::Pose2>& a, const std::v
 void print(const char* label, const umbra::optimization::ScanCost& c) {
   std::printf("%-14s cells %6d points %8ld  sum r^2 %10.3f m^2  robust %10.3f  inlier rms %.2f mm\n", label, c.cells,
               c.points, c.sq_sum_m2, c.robust_cost, 1000.0 * c.inlier_rms_m);
+}
+
+// With SA_TRUTH_ORIGIN=NAME.origin (the truth's frame: latitude longitude altitude) and a
+// map built with mapper --keep-fixes: the map's own odometry and fixes with its scans,
+// adjusted from the map's poses and from the truth's (network_start.hpp).
+void report_network_start(const umbra::Map& map, const umbra::Trajectory& gt, const char* origin_file,
+                          const umbra::optimization::ScanAdjustmentConfig& config) {
+  umbra::GeodeticPoint origin;
+  std::ifstream in(origin_file);
+  if (!(in >> origin.latitude_deg >> origin.longitude_deg >> origin.altitude_m))
+    throw std::runtime_error(std::string(origin_file) + ": expected 'latitude longitude altitude'");
+  const char* w = std::getenv("SA_ODOMETRY_WEIGHT");
+  const double odometry_weight = w ? std::atof(w) : 1.0;
+  if (!(odometry_weight > 0.0)) throw std::runtime_error("SA_ODOMETRY_WEIGHT must be above 0");
+  const auto r = umbra::tools::adjust_from_map_and_truth(map, gt, origin, config, odometry_weight);
+  if (!r.ok) {
+    std::printf("the map's network adjusted from the map and from the truth: %s\n", r.message.c_str());
+    return;
+  }
+  std::printf("the map's odometry (weight %.2f) and fixes with its scans, no alignment, %d frames with truth: map %.3f m\n",
+              odometry_weight, r.frames_with_truth, r.map_rmse_m);
+  const auto line = [](const char* label, const umbra::optimization::ScanAdjustmentResult& a, double rmse) {
+    std::printf("  adjusted from %-10s %d rounds over %d associations (converged %d), %d lines, RMS %.1f -> %.1f mm: %.3f m from the truth\n",
+                label, a.rounds, a.associations, a.converged, a.cells, 1000 * a.rms_first_m, 1000 * a.rms_last_m, rmse);
+  };
+  line("the map", r.from_map, r.from_map_rmse_m);
+  line("the truth", r.from_truth, r.from_truth_rmse_m);
 }
 
 }  // namespace
@@ -151,6 +181,7 @@ int main(int argc, char** argv) {
                   from_truth ? "the truth" : "the map", r.ok, r.rounds, r.converged, 1000 * r.max_step_m, 1000 * r.rms_first_m,
                   1000 * r.rms_last_m, fit(truth, r.poses).rms_after_m, fit(truth, from_truth ? truth : est).rms_after_m);
     }
+    if (const char* origin_file = std::getenv("SA_TRUTH_ORIGIN")) report_network_start(map, gt, origin_file, config);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "scan_cost: %s\n", e.what());
     return 2;
