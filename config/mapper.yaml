@@ -349,12 +349,16 @@ network:
     split_rms_sigmas: 1.2
     # a cell's points part into separate lines at gaps this wide along their normal [m] ([0.01, 100.0])
     offset_gap_m: 0.5
+    # ... and at gaps this wide along their line, where no frame saw wall (0: never) [m] ([0.0, 100.0])
+    along_gap_m: 0.0
     # ... or when one of this many equal pieces along the line lies off it (0, 1: no such test) ... [pieces] ([0.0, 100.0])
     split_pieces: 4
     # ... by more than this many of its mean's standard errors ... [sigma] ([0.5, 100.0])
     split_mean_sigmas: 3.0
     # ... plus this [m] ([0.0, 1.0])
     split_floor_m: 0.005
+    # ... or when one piece's points trend across the line along it (a line tilted through two walls) (true | false)
+    split_trend: true
     # each point's variance along its line's normal, not along its own noisy normal (true | false)
     variance_from_line: true
     # the normal bins' first edge from the x axis [deg] ([-180.0, 180.0])

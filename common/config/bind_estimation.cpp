@@ -324,11 +324,15 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
         "... a cell is split when its points' RMS distance to their line exceeds this many of their own sigmas");
   p.add(k + "scan_adjustment.offset_gap_m", &a.offset_gap_m, {0.01, 100.0}, "m",
         "a cell's points part into separate lines at gaps this wide along their normal");
+  p.add(k + "scan_adjustment.along_gap_m", &a.along_gap_m, {0.0, 100.0}, "m",
+        "... and at gaps this wide along their line, where no frame saw wall (0: never)");
   p.add(k + "scan_adjustment.split_pieces", &a.split_pieces, {0, 100}, "pieces",
         "... or when one of this many equal pieces along the line lies off it (0, 1: no such test) ...");
   p.add(k + "scan_adjustment.split_mean_sigmas", &a.split_mean_sigmas, {0.5, 100.0}, "sigma",
         "... by more than this many of its mean's standard errors ...");
   p.add(k + "scan_adjustment.split_floor_m", &a.split_floor_m, {0.0, 1.0}, "m", "... plus this");
+  p.add(k + "scan_adjustment.split_trend", &a.split_trend,
+        "... or when one piece's points trend across the line along it (a line tilted through two walls)");
   p.add(k + "scan_adjustment.variance_from_line", &a.variance_from_line,
         "each point's variance along its line's normal, not along its own noisy normal");
   p.add(k + "scan_adjustment.normal_bin_offset_deg", &a.normal_bin_offset_deg, {-180.0, 180.0}, "deg",

@@ -60,12 +60,21 @@ struct ScanAdjustmentConfig {
   double max_cell_size_m = 64.0;
   double split_rms_sigmas = 1.2;
   double offset_gap_m = 0.5;
+  /// ... and, along the line, at gaps wider than along_gap_m that no frame's point fills
+  /// (the gap between two buildings: their frontages, parallel and a few centimetres apart,
+  /// are two walls, not one). 0: never.
+  double along_gap_m = 0.0;
   /// ... and split when one of split_pieces equal pieces along its line lies off the line:
   /// its points' weighted mean distance above split_mean_sigmas of its standard error plus
   /// split_floor_m (a bend or a step the RMS test misses when far, noisy points dilute it).
   int split_pieces = 4;
   double split_mean_sigmas = 3.0;
   double split_floor_m = 0.005;
+  /// ... or when the points of one piece trend across the line along it (their own slope,
+  /// at the piece's ends, beyond split_mean_sigmas of its standard error plus split_floor_m):
+  /// one line through the frontages of two buildings, parallel and a few centimetres apart,
+  /// passes through both pieces' means but tilts through each.
+  bool split_trend = true;
   /// Each point's variance along its line's normal (refitted once) instead of along its own
   /// normal, whose noise would weigh it by its own error.
   bool variance_from_line = true;

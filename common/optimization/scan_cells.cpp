@@ -52,23 +52,43 @@ struct ByFrame {
   }
 };
 
+// The indices of `key` (value, index) in the order of their values, cut where the value jumps
+// by more than `gap`.
+std::vector<std::vector<std::size_t>> cut_at_gaps(std::vector<std::pair<double, std::size_t>> key, double gap) {
+  std::sort(key.begin(), key.end());
+  std::vector<std::vector<std::size_t>> runs(1);
+  for (std::size_t i = 0; i < key.size(); ++i) {
+    if (i > 0 && key[i].first - key[i - 1].first > gap) runs.emplace_back();
+    runs.back().push_back(key[i].second);
+  }
+  return runs;
+}
+
 // The points parted at gaps wider than offset_gap_m along their mean normal (the principal
-// axis of the normals, a direction modulo pi); each part in frame order.
+// axis of the normals, a direction modulo pi), then each part at gaps wider than
+// along_gap_m along the line (when above 0); each part in frame order.
 Cells part_by_offset(const std::vector<WorldScan>& world, const std::vector<Observation>& obs, const ScanAdjustmentConfig& c) {
   const CellPoints p = gather(world, obs);
   Eigen::Matrix2d nn = Eigen::Matrix2d::Zero();
   for (const auto& m : p.normals) nn += m * m.transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(nn);
-  const Eigen::Vector2d axis = eig.eigenvectors().col(1);
+  const Eigen::Vector2d axis = eig.eigenvectors().col(1), along(-axis.y(), axis.x());
   std::vector<std::pair<double, std::size_t>> offset(obs.size());
   for (std::size_t i = 0; i < obs.size(); ++i) offset[i] = {axis.dot(p.q[i]), i};
-  std::sort(offset.begin(), offset.end());
-  Cells parts(1);
-  for (std::size_t i = 0; i < offset.size(); ++i) {
-    if (i > 0 && offset[i].first - offset[i - 1].first > c.offset_gap_m) parts.emplace_back();
-    parts.back().push_back(obs[offset[i].second]);
+  Cells parts;
+  for (const auto& run : cut_at_gaps(std::move(offset), c.offset_gap_m)) {
+    std::vector<std::vector<std::size_t>> pieces{run};
+    if (c.along_gap_m > 0.0) {
+      std::vector<std::pair<double, std::size_t>> position(run.size());
+      for (std::size_t i = 0; i < run.size(); ++i) position[i] = {along.dot(p.q[run[i]]), run[i]};
+      pieces = cut_at_gaps(std::move(position), c.along_gap_m);
+    }
+    for (const auto& piece : pieces) {
+      parts.emplace_back();
+      for (const std::size_t i : piece) parts.back().push_back(obs[i]);
+      std::sort(parts.back().begin(), parts.back().end(), ByFrame{});
+    }
   }
-  for (auto& part : parts) std::sort(part.begin(), part.end(), ByFrame{});
   return parts;
 }
 
@@ -84,7 +104,7 @@ bool one_line(const std::vector<WorldScan>& world, const std::vector<Observation
   const bool line = fit_line(p->q, p->normals, p->variance, c, &mu, &n, false) &&
                     refit_by_line(world, part, p->q, p->normals, &p->variance, c, &mu, &n, false);
   return line && mean_chi2(p->q, p->variance, mu, n) <= c.split_rms_sigmas * c.split_rms_sigmas &&
-         !lacks_fit(*p, mu, n, c.split_pieces, c.split_mean_sigmas, c.split_floor_m);
+         !lacks_fit(*p, mu, n, c.split_pieces, c.split_mean_sigmas, c.split_floor_m, c.split_trend);
 }
 
 // One cell (lower-left `corner`, side `size`) of one normal bin: each part of its points

@@ -3,6 +3,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace umbra::optimization::scan_detail {
@@ -56,19 +57,32 @@ bool refit_by_line(const std::vector<WorldScan>& world, const std::vector<Observ
 }
 
 bool lacks_fit(const CellPoints& p, const Eigen::Vector2d& mu, const Eigen::Vector2d& n, int pieces, double sigmas,
-               double floor_m) {
+               double floor_m, bool trend) {
   if (pieces < 2) return false;
   const Eigen::Vector2d t = perp(n);
   double t0 = 1e300, t1 = -1e300;
   for (const auto& q : p.q) t0 = std::min(t0, t.dot(q - mu)), t1 = std::max(t1, t.dot(q - mu));
   if (!(t1 > t0)) return false;
-  std::vector<double> sum(static_cast<std::size_t>(pieces), 0.0), weight(static_cast<std::size_t>(pieces), 0.0);
+  // Per piece, weights 1 / variance: sums of w, w s, w r, w s^2, w s r (s along, r across).
+  std::vector<std::array<double, 5>> sums(static_cast<std::size_t>(pieces), {0.0, 0.0, 0.0, 0.0, 0.0});
   for (std::size_t i = 0; i < p.q.size(); ++i) {
-    const auto b = static_cast<std::size_t>(std::min(pieces - 1, static_cast<int>((t.dot(p.q[i] - mu) - t0) / (t1 - t0) * pieces)));
-    sum[b] += n.dot(p.q[i] - mu) / p.variance[i], weight[b] += 1.0 / p.variance[i];
+    const double along = t.dot(p.q[i] - mu), r = n.dot(p.q[i] - mu), w = 1.0 / p.variance[i];
+    const auto b = static_cast<std::size_t>(std::min(pieces - 1, static_cast<int>((along - t0) / (t1 - t0) * pieces)));
+    auto& a = sums[b];
+    a[0] += w, a[1] += w * along, a[2] += w * r, a[3] += w * along * along, a[4] += w * along * r;
   }
-  for (std::size_t b = 0; b < sum.size(); ++b)
-    if (weight[b] > 0.0 && std::abs(sum[b] / weight[b]) > sigmas / std::sqrt(weight[b]) + floor_m) return true;
+  const double half_piece = 0.5 * (t1 - t0) / pieces;
+  for (const auto& a : sums) {
+    if (!(a[0] > 0.0)) continue;
+    if (std::abs(a[2] / a[0]) > sigmas / std::sqrt(a[0]) + floor_m) return true;  // the piece is off the line
+    if (!trend) continue;
+    // The piece's own trend (weighted least squares slope of r on s): the line tilts
+    // through it, as one line through two parallel walls tilts through both.
+    const double sss = a[3] - a[1] * a[1] / a[0], ssr = a[4] - a[1] * a[2] / a[0];
+    if (!(sss > 0.0)) continue;
+    const double slope = ssr / sss, se = 1.0 / std::sqrt(sss);
+    if (std::abs(slope) * half_piece > sigmas * se * half_piece + floor_m) return true;
+  }
   return false;
 }
 

@@ -34,8 +34,11 @@ double mean_chi2(const std::vector<Eigen::Vector2d>& q, const std::vector<double
 
 /// Lack of fit: the line's points cut into `pieces` of equal length along it, a piece whose
 /// mean distance to the line (weights 1 / variance) is more than `sigmas` of its own
-/// standard error (plus floor_m) off the line says the points bend or step.
+/// standard error (plus floor_m) off the line says the points bend or step. With `trend`,
+/// also a piece whose points trend across the line along it (their own slope, at the
+/// piece's ends more than `sigmas` of its standard error plus floor_m): the line is tilted
+/// through them.
 bool lacks_fit(const CellPoints& p, const Eigen::Vector2d& mu, const Eigen::Vector2d& n, int pieces, double sigmas,
-               double floor_m);
+               double floor_m, bool trend);
 
 }  // namespace umbra::optimization::scan_detail

@@ -225,5 +225,72 @@ TEST(ScanAdjustment, TheDefaultConvergesOnTwoAssociationsWhateverTheRoundLimit) 
   EXPECT_LT(e.worst_m, 0.03);
 }
 
+// Measured (seeded): one line through both frontages 0.057 m worst, split by their trend 0.0000 m.
+// Two buildings' frontages on one side of a street, parallel, 0.2 m apart and 36 m apart
+// along it, inside one 64 m cell, and a long wall on the other side; noise-free scans, the
+// adjustment started at the truth. One line through both frontages passes the RMS and mean
+// tests (its points' sigmas are wide) but tilts by 0.3 deg through each, so the truth is no
+// minimum of its cost and the poses leave it; a cost whose lines are each one wall keeps
+// them there.
+struct Frontages {
+  std::vector<Pose2> truth;
+  std::vector<ScanPoints> scans;
+  PoseGraph graph;
+};
+
+Frontages frontages() {
+  std::mt19937 rng(5);
+  const std::vector<Segment> world = {{{1, 8.0}, {13, 8.0}},  {{1, 8.0}, {1, 12}},     {{13, 8.0}, {13, 12}},
+                                      {{49, 8.2}, {61, 8.2}}, {{49, 8.2}, {49, 12}},   {{61, 8.2}, {61, 12}},
+                                      {{-10, -8}, {75, -8}},  {{20, -8}, {20, -6.5}}, {{40, -8}, {40, -6.5}}};
+  Frontages f;
+  for (int k = 0; k <= 60; ++k) f.truth.emplace_back(k, 0.0, 0.0);
+  for (const auto& p : f.truth) f.scans.push_back(scan_at(p, world, 0.0, &rng, 60.0));
+  for (const auto& p : f.truth) f.graph.add_node(p);
+  for (std::size_t k = 1; k < f.truth.size(); ++k)
+    f.graph.add_relative(static_cast<int>(k - 1), static_cast<int>(k), f.truth[k - 1].between(f.truth[k]),
+                         Eigen::Vector3d(0.04, 0.04, 4e-4).asDiagonal().toDenseMatrix());
+  for (int k : {0, 2, 4, 56, 58, 60})
+    f.graph.add_position(k, Eigen::Vector2d::Zero(), f.truth[static_cast<std::size_t>(k)].translation(),
+                         Eigen::Matrix2d::Identity() * 4e-4);
+  return f;
+}
+
+double worst_from_truth(const Frontages& f, const ScanAdjustmentConfig& config, ScanAdjustmentResult* r) {
+  std::vector<const ScanPoints*> ptrs;
+  for (const auto& s : f.scans) ptrs.push_back(&s);
+  *r = adjust_scans(f.graph, ptrs, std::vector<bool>(f.truth.size(), false), config);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < f.truth.size(); ++k) worst = std::max(worst, translation_distance(r->poses[k], f.truth[k]));
+  return worst;
+}
+
+TEST(ScanAdjustment, ALineTiltedThroughTwoFrontagesIsSplitAndTheTruthStays) {
+  const Frontages f = frontages();
+  ScanAdjustmentConfig config;
+  config.point_sigma_m = 0.05;
+  config.split_trend = false;
+  ScanAdjustmentResult merged, split;
+  const double merged_error = worst_from_truth(f, config, &merged);
+  config.split_trend = true;
+  const double split_error = worst_from_truth(f, config, &split);
+  ASSERT_TRUE(merged.ok && split.ok) << merged.message << split.message;
+  EXPECT_LT(split_error, 0.002);
+  EXPECT_GT(merged_error, 5.0 * split_error);
+}
+
+// The same street, its frontages parted at the gap between them instead (along_gap_m): 0.0000 m.
+TEST(ScanAdjustment, FrontagesPartAtTheGapBetweenThem) {
+  const Frontages f = frontages();
+  ScanAdjustmentConfig config;
+  config.point_sigma_m = 0.05;
+  config.split_trend = false;
+  config.along_gap_m = 2.0;
+  ScanAdjustmentResult r;
+  const double error = worst_from_truth(f, config, &r);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_LT(error, 0.002);
+}
+
 }  // namespace
 }  // namespace umbra::optimization
