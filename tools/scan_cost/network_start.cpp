@@ -2,13 +2,13 @@
 // (network_start.hpp).
 #include "network_start.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
-#include "core/angles.hpp"
+#include "eval/association.hpp"
 #include "geo/local_frame.hpp"
 #include "optimization/pose_graph.hpp"
 
@@ -16,15 +16,6 @@ namespace umbra::tools {
 namespace {
 
 constexpr std::uint32_t kOdometryLink = 1;  // MapLink::kind
-
-// The truth at time s (interpolated between its poses), none outside its span.
-std::optional<Pose2> truth_at(const Trajectory& t, double s) {
-  const auto it = std::lower_bound(t.begin(), t.end(), s, [](const TimedPose& p, double v) { return p.timestamp_s < v; });
-  if (it != t.end() && std::abs(it->timestamp_s - s) < 1e-3) return it->pose;
-  if (it == t.end() || it == t.begin()) return std::nullopt;
-  const auto& a = *(it - 1);
-  return interpolate(a.pose, it->pose, (s - a.timestamp_s) / (it->timestamp_s - a.timestamp_s));
-}
 
 double rmse(const std::vector<Pose2>& poses, const std::vector<std::optional<Pose2>>& truth) {
   double sum = 0.0;
@@ -46,12 +37,14 @@ NetworkStartReport adjust_from_map_and_truth(const Map& map, const Trajectory& t
   // The truth in the map's east/north frame (the two origins' tangent planes differ by
   // far less than the truth's own heading error: headings are kept).
   const geo::LocalFrame from(truth_origin), to(map.origin);
+  Trajectory frame_poses;
+  for (const auto& f : map.frames) frame_poses.push_back({f.timestamp_s, f.pose});
+  eval::AssociationConfig any_gap;  // the truth between its poses however far apart
+  any_gap.max_gap_s = std::numeric_limits<double>::infinity();
   std::vector<std::optional<Pose2>> true_pose(frames);
-  for (std::size_t k = 0; k < frames; ++k) {
-    const auto p = truth_at(truth, map.frames[k].timestamp_s);
-    if (!p) continue;
-    const Eigen::Vector3d en = to.to_enu(from.to_geodetic(p->translation()));
-    true_pose[k] = Pose2(en.x(), en.y(), p->heading);
+  for (const auto& pair : eval::associate(truth, frame_poses, any_gap).pairs) {
+    const Eigen::Vector3d en = to.to_enu(from.to_geodetic(pair.reference.translation()));
+    true_pose[pair.estimate_index] = Pose2(en.x(), en.y(), pair.reference.heading);
     ++r.frames_with_truth;
   }
   if (r.frames_with_truth < 2) return r.message = "fewer than 2 map frames inside the ground truth", r;
