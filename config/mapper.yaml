@@ -363,6 +363,8 @@ network:
     variance_from_line: true
     # the normal bins' first edge from the x axis [deg] ([-180.0, 180.0])
     normal_bin_offset_deg: 0.0
+    # long lines: each point binned by its first line's normal, in whichever of two binnings half a bin apart has its edges farther (true | false)
+    staggered_bins: false
     # measure every return of each map frame (to the laser's max range) against the lines, not only the preprocessed points (true | false)
     use_returns: false
     # a return joins the nearest line within this many of its sigmas ... [sigma] ([0.5, 100.0])

@@ -337,6 +337,8 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
         "each point's variance along its line's normal, not along its own noisy normal");
   p.add(k + "scan_adjustment.normal_bin_offset_deg", &a.normal_bin_offset_deg, {-180.0, 180.0}, "deg",
         "the normal bins' first edge from the x axis");
+  p.add(k + "scan_adjustment.staggered_bins", &a.staggered_bins,
+        "long lines: each point binned by its first line's normal, in whichever of two binnings half a bin apart has its edges farther");
   p.add(k + "scan_adjustment.use_returns", &a.use_returns,
         "measure every return of each map frame (to the laser's max range) against the lines, not only the preprocessed points");
   p.add(k + "scan_adjustment.return_gate_sigmas", &a.return_gate_sigmas, {0.5, 100.0}, "sigma",

@@ -80,6 +80,13 @@ struct ScanAdjustmentConfig {
   bool variance_from_line = true;
   /// The normal bins' first edge (0: the x axis, so that walls along the axes sit on edges).
   double normal_bin_offset_deg = 0.0;
+  /// Long lines: the lines of a first pass lend their normal to their points, and each point
+  /// is binned by it in whichever of two binnings, half a bin apart, has its edges farther
+  /// away. A wall whose normal lies on a bin's edge would have its points split between two
+  /// bins by their noisy normals, each half chosen by its own noise (the street's walls,
+  /// with far returns, scans only: 0.478 m from the truth with the edge on them, 0.113 m
+  /// with them at a bin's centre).
+  bool staggered_bins = false;
   /// Far returns: every return of each frame (adjust_scans' `returns`) is measured against
   /// the lines the preprocessed points make, when within return_gate_sigmas of one (its
   /// variance along that line's normal by the noise model) and within line_margin_m of the

@@ -131,16 +131,22 @@ void split_cell(const std::vector<WorldScan>& world, const std::vector<Observati
   }
 }
 
-Cells adaptive_cells(const std::vector<WorldScan>& world, const ScanAdjustmentConfig& c) {
+// The root cells (max_cell_size_m, per normal bin), each split to lines. Point i of frame k
+// is binned by the normal `bin_normal(k, i)` in the binning whose first edge is
+// `bin_offset(k, i)` degrees from the x axis.
+template <class Normal, class Offset>
+Cells split_roots(const std::vector<WorldScan>& world, const ScanAdjustmentConfig& c, Normal bin_normal, Offset bin_offset) {
   ScanAdjustmentConfig root = c;
   root.cell_size_m = c.max_cell_size_m;
-  std::unordered_map<std::uint64_t, int> index;
+  std::unordered_map<std::uint64_t, int> index[2];
   Cells roots;
   std::vector<Eigen::Vector2d> corners;
   for (std::size_t k = 0; k < world.size(); ++k)
     for (std::size_t i = 0; i < world[k].points.size(); ++i) {
       const Eigen::Vector2d& q = world[k].points[i];
-      const auto [it, added] = index.emplace(cell_key(q, world[k].normals[i], root), static_cast<int>(roots.size()));
+      root.normal_bin_offset_deg = bin_offset(k, i);
+      const int binning = root.normal_bin_offset_deg == c.normal_bin_offset_deg ? 0 : 1;
+      const auto [it, added] = index[binning].emplace(cell_key(q, bin_normal(k, i), root), static_cast<int>(roots.size()));
       if (added) {
         roots.emplace_back();
         corners.emplace_back(std::floor(q.x() / c.max_cell_size_m) * c.max_cell_size_m,
@@ -151,6 +157,46 @@ Cells adaptive_cells(const std::vector<WorldScan>& world, const ScanAdjustmentCo
   Cells out;
   for (std::size_t r = 0; r < roots.size(); ++r) split_cell(world, roots[r], corners[r], c.max_cell_size_m, c, &out);
   return out;
+}
+
+// Degrees from `normal` (a direction modulo pi) to the nearest edge of the bins whose first
+// edge is `offset_deg` from the x axis.
+double from_edge_deg(const Eigen::Vector2d& normal, double offset_deg, int bins) {
+  const double width = 180.0 / bins;
+  double a = std::fmod(std::atan2(normal.y(), normal.x()) * 180.0 / M_PI - offset_deg + 720.0, width);
+  return std::min(a, width - a);
+}
+
+// Staggered bins: a wall whose normal lies near a bin's edge has its points split between two
+// bins by their noisy normals, and each half, chosen by its own noise, tilts its own way. The
+// lines of a first pass lend their normal to their points; each point is then binned by that
+// normal (its own when on no line) in whichever of two binnings, half a bin apart, has its
+// edges farther from it, so that all of a wall's points share one bin.
+Cells staggered_cells(const std::vector<WorldScan>& world, const ScanAdjustmentConfig& c) {
+  const double first = c.normal_bin_offset_deg, second = first + 90.0 / std::max(1, c.normal_bins);
+  const Cells pass = split_roots(
+      world, c, [&](std::size_t k, std::size_t i) { return world[k].normals[i]; }, [&](std::size_t, std::size_t) { return first; });
+  std::vector<std::vector<Eigen::Vector2d>> normal(world.size());
+  for (std::size_t k = 0; k < world.size(); ++k) normal[k] = world[k].normals;
+  for (const auto& cell : pass) {
+    CellPoints p = gather(world, cell);
+    Eigen::Vector2d mu, n;
+    if (!fit_line(p.q, p.normals, p.variance, c, &mu, &n, false)) continue;
+    for (const auto& o : cell) normal[static_cast<std::size_t>(o.frame)][static_cast<std::size_t>(o.point)] = n;
+  }
+  const int bins = std::max(1, c.normal_bins);
+  return split_roots(
+      world, c, [&](std::size_t k, std::size_t i) { return normal[k][i]; },
+      [&](std::size_t k, std::size_t i) {
+        return from_edge_deg(normal[k][i], first, bins) >= from_edge_deg(normal[k][i], second, bins) ? first : second;
+      });
+}
+
+Cells adaptive_cells(const std::vector<WorldScan>& world, const ScanAdjustmentConfig& c) {
+  if (c.staggered_bins) return staggered_cells(world, c);
+  return split_roots(
+      world, c, [&](std::size_t k, std::size_t i) { return world[k].normals[i]; },
+      [&](std::size_t, std::size_t) { return c.normal_bin_offset_deg; });
 }
 
 // The frames a cell keeps (ascending): all when few, else max_frames spread evenly over them.

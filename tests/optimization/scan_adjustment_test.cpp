@@ -292,5 +292,39 @@ TEST(ScanAdjustment, FrontagesPartAtTheGapBetweenThem) {
   EXPECT_LT(error, 0.002);
 }
 
+
+// One wall along the drive, its normal on a normal bin's edge (the x axis' normal, 90 deg,
+// with 8 bins from 0 deg) and the points' normals 3 deg noisy: the default bins split its
+// points between two bins, two half-lines; staggered bins keep them in one line.
+TEST(ScanAdjustment, AWallOnABinEdgeStaysOneLineWithStaggeredBins) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> turn(0.0, deg_to_rad(3.0));
+  const std::vector<Segment> world = {{{1, 8.0}, {50, 8.0}}};
+  Frontages f;
+  for (int k = 0; k <= 40; ++k) f.truth.emplace_back(5.0 + k, 0.0, 0.0);
+  for (const auto& p : f.truth) {
+    ScanPoints s = scan_at(p, world, 0.0, &rng, 60.0);
+    for (auto& n : s.normals) n = Pose2(0.0, 0.0, turn(rng)).rotate(n);
+    f.scans.push_back(std::move(s));
+  }
+  for (const auto& p : f.truth) f.graph.add_node(p);
+  for (std::size_t k = 1; k < f.truth.size(); ++k)
+    f.graph.add_relative(static_cast<int>(k - 1), static_cast<int>(k), f.truth[k - 1].between(f.truth[k]),
+                         Eigen::Vector3d(0.04, 0.04, 4e-4).asDiagonal().toDenseMatrix());
+  for (int k : {0, 40}) f.graph.add_position(k, Eigen::Vector2d::Zero(), f.truth[static_cast<std::size_t>(k)].translation(),
+                                             Eigen::Matrix2d::Identity() * 4e-4);
+  ScanAdjustmentConfig config;
+  config.point_sigma_m = 0.02;
+  ScanAdjustmentResult split, staggered;
+  const double split_error = worst_from_truth(f, config, &split);
+  config.staggered_bins = true;
+  const double staggered_error = worst_from_truth(f, config, &staggered);
+  ASSERT_TRUE(split.ok && staggered.ok) << split.message << staggered.message;
+  EXPECT_GE(split.cells, 2) << split.cells;
+  EXPECT_EQ(staggered.cells, 1) << staggered.cells;
+  EXPECT_LT(staggered_error, 0.002);
+  EXPECT_LT(split_error, 0.002);  // noise-free points: both stay at the truth; the split costs information only
+}
+
 }  // namespace
 }  // namespace umbra::optimization
