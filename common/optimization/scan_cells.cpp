@@ -132,21 +132,21 @@ void split_cell(const std::vector<WorldScan>& world, const std::vector<Observati
 }
 
 // The root cells (max_cell_size_m, per normal bin), each split to lines. Point i of frame k
-// is binned by the normal `bin_normal(k, i)` in the binning whose first edge is
-// `bin_offset(k, i)` degrees from the x axis.
-template <class Normal, class Offset>
-Cells split_roots(const std::vector<WorldScan>& world, const ScanAdjustmentConfig& c, Normal bin_normal, Offset bin_offset) {
-  ScanAdjustmentConfig root = c;
-  root.cell_size_m = c.max_cell_size_m;
+// is binned by the normal `bin_normal(k, i)` in binning `binning(k, i)`: 0, the bins from
+// normal_bin_offset_deg, or 1, the bins half a bin from those.
+template <class Normal, class Binning>
+Cells split_roots(const std::vector<WorldScan>& world, const ScanAdjustmentConfig& c, Normal bin_normal, Binning binning) {
+  ScanAdjustmentConfig root[2] = {c, c};
+  for (auto& r : root) r.cell_size_m = c.max_cell_size_m;
+  root[1].normal_bin_offset_deg += 90.0 / std::max(1, c.normal_bins);
   std::unordered_map<std::uint64_t, int> index[2];
   Cells roots;
   std::vector<Eigen::Vector2d> corners;
   for (std::size_t k = 0; k < world.size(); ++k)
     for (std::size_t i = 0; i < world[k].points.size(); ++i) {
       const Eigen::Vector2d& q = world[k].points[i];
-      root.normal_bin_offset_deg = bin_offset(k, i);
-      const int binning = root.normal_bin_offset_deg == c.normal_bin_offset_deg ? 0 : 1;
-      const auto [it, added] = index[binning].emplace(cell_key(q, bin_normal(k, i), root), static_cast<int>(roots.size()));
+      const int b = binning(k, i);
+      const auto [it, added] = index[b].emplace(cell_key(q, bin_normal(k, i), root[b]), static_cast<int>(roots.size()));
       if (added) {
         roots.emplace_back();
         corners.emplace_back(std::floor(q.x() / c.max_cell_size_m) * c.max_cell_size_m,
@@ -175,7 +175,7 @@ double from_edge_deg(const Eigen::Vector2d& normal, double offset_deg, int bins)
 Cells staggered_cells(const std::vector<WorldScan>& world, const ScanAdjustmentConfig& c) {
   const double first = c.normal_bin_offset_deg, second = first + 90.0 / std::max(1, c.normal_bins);
   const Cells pass = split_roots(
-      world, c, [&](std::size_t k, std::size_t i) { return world[k].normals[i]; }, [&](std::size_t, std::size_t) { return first; });
+      world, c, [&](std::size_t k, std::size_t i) { return world[k].normals[i]; }, [](std::size_t, std::size_t) { return 0; });
   std::vector<std::vector<Eigen::Vector2d>> normal(world.size());
   for (std::size_t k = 0; k < world.size(); ++k) normal[k] = world[k].normals;
   for (const auto& cell : pass) {
@@ -188,15 +188,14 @@ Cells staggered_cells(const std::vector<WorldScan>& world, const ScanAdjustmentC
   return split_roots(
       world, c, [&](std::size_t k, std::size_t i) { return normal[k][i]; },
       [&](std::size_t k, std::size_t i) {
-        return from_edge_deg(normal[k][i], first, bins) >= from_edge_deg(normal[k][i], second, bins) ? first : second;
+        return from_edge_deg(normal[k][i], first, bins) >= from_edge_deg(normal[k][i], second, bins) ? 0 : 1;
       });
 }
 
 Cells adaptive_cells(const std::vector<WorldScan>& world, const ScanAdjustmentConfig& c) {
   if (c.staggered_bins) return staggered_cells(world, c);
   return split_roots(
-      world, c, [&](std::size_t k, std::size_t i) { return world[k].normals[i]; },
-      [&](std::size_t, std::size_t) { return c.normal_bin_offset_deg; });
+      world, c, [&](std::size_t k, std::size_t i) { return world[k].normals[i]; }, [](std::size_t, std::size_t) { return 0; });
 }
 
 // The frames a cell keeps (ascending): all when few, else max_frames spread evenly over them.
