@@ -89,6 +89,7 @@ bool Options::parse(int argc, char** argv) {
     if (next_positional >= positionals_.size()) throw UsageError("unexpected argument '" + arg + "' (see --help)");
     *positionals_[next_positional++].out = arg;
   }
+  if (given("print-config") && find("print-config")) return true;  // prints and exits: needs nothing else
   for (std::size_t k = next_positional; k < positionals_.size(); ++k)
     if (positionals_[k].required) throw UsageError("missing argument " + positionals_[k].name + " (see --help)");
   for (const auto& s : specs_)

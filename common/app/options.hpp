@@ -24,7 +24,8 @@ class Options {
   void repeated(const std::string& name, const std::string& metavar, const std::string& help,
                 std::vector<std::string>* out);
   void positional(const std::string& name, const std::string& help, std::string* out, bool required = true);
-  /// Adds --config FILE (repeatable) and --set KEY=VALUE (repeatable) and --print-config.
+  /// Adds --config FILE (repeatable) and --set KEY=VALUE (repeatable) and --print-config;
+  /// with --print-config given, parse() checks no required option or argument.
   void config_options(std::vector<std::string>* files, std::vector<std::string>* sets, bool* print_config);
   /// Free text appended to --help (examples, exit codes).
   void epilog(const std::string& text) { epilog_ = text; }

@@ -39,5 +39,27 @@ TEST(OptionParse, NumberListOfAnyLengthAndOfAGivenOne) {
   EXPECT_THROW(parse_number_list("xy", "3,4,5", 2), UsageError);
 }
 
+// --print-config prints and exits, so a missing required option is no error with it; it
+// still is without it.
+TEST(OptionParse, PrintConfigNeedsNoRequiredOption) {
+  std::string log;
+  std::vector<std::string> files, sets;
+  bool print_config = false;
+  const auto options = [&] {
+    Options o("tool", "--log LOG", "test");
+    o.value("log", "LOG", "a log", &log, true);
+    o.config_options(&files, &sets, &print_config);
+    return o;
+  };
+  char program[] = "tool", print[] = "--print-config";
+  char* with[] = {program, print};
+  Options a = options();
+  EXPECT_TRUE(a.parse(2, with));
+  EXPECT_TRUE(print_config);
+  char* without[] = {program};
+  Options b = options();
+  EXPECT_THROW(b.parse(1, without), UsageError);
+}
+
 }  // namespace
 }  // namespace umbra::app

@@ -86,7 +86,7 @@ int run(int argc, char** argv) {
   bool print_config = false;
   umbra::app::Options opt("line_audit", "--map MAP [--truth GT.tum] [--top N] [--dump K] [--config FILE] [--set key=value]",
                           "The scan adjustment's lines at a map's poses (or at the truth's), worst first.");
-  opt.value("map", "MAP", "map built by the mapper", &map_path);
+  opt.value("map", "MAP", "map built by the mapper", &map_path, true);
   opt.value("truth", "GT.tum", "place the frames by this ground truth instead (TUM, the frames' timestamps)", &truth_path);
   opt.value("top", "N", "list the N lines with the largest sum of squared residuals (default 25)", &top_text);
   opt.value("dump", "K", "also print every point of line K of the list (0: the worst)", &dump_text);
@@ -96,7 +96,6 @@ int run(int argc, char** argv) {
   umbra::config::ParamSet params = umbra::mapper::bind(config);
   params.apply(configs, sets);
   if (print_config) return std::cout << params.to_yaml("line_audit configuration (the mapper's)"), 0;
-  if (map_path.empty()) throw umbra::app::UsageError("missing required option --map (see --help)");
   const int top = umbra::app::parse_int("--top", top_text);
   const int dump = dump_text.empty() ? -1 : umbra::app::parse_int("--dump", dump_text);
   if (top < 0 || (!dump_text.empty() && dump < 0)) throw umbra::app::UsageError("--top and --dump take a count from 0");

@@ -15,7 +15,6 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "app/options.hpp"
@@ -85,9 +84,9 @@ int run(int argc, char** argv) {
   bool print_config = false, skip_references = false, reverse = false;
   umbra::app::Options opt("link_audit", "--log LOG --truth GT.tum --out CSV [--config FILE] [--set key=value]",
                           "The front end's links (and reference registrations) against exact truth.");
-  opt.value("log", "LOG", "simulated drive (required)", &log);
-  opt.value("truth", "GT.tum", "its exact truth (required)", &truth_path);
-  opt.value("out", "CSV", "one row per link (required)", &out_path);
+  opt.value("log", "LOG", "simulated drive", &log, true);
+  opt.value("truth", "GT.tum", "its exact truth", &truth_path, true);
+  opt.value("out", "CSV", "one row per link", &out_path, true);
   opt.flag("frontend-only", "only the front end's links", &skip_references);
   opt.flag("reverse", "also each reference pair the other way round, inverted (pair_rev rows)", &reverse);
   opt.config_options(&configs, &sets, &print_config);
@@ -96,10 +95,6 @@ int run(int argc, char** argv) {
   umbra::config::ParamSet params = umbra::mapper::bind(config);
   params.apply(configs, sets);
   if (print_config) return std::cout << params.to_yaml("link_audit configuration (the mapper's)"), 0;
-  // Checked after --print-config, which needs none of them.
-  for (const auto& [name, value] : {std::pair<const char*, const std::string*>{"--log", &log}, {"--truth", &truth_path},
-                                    {"--out", &out_path}})
-    if (value->empty()) throw umbra::app::UsageError(std::string("missing required option ") + name + " (see --help)");
 
   umbra::mapper::CollectedDrive drive = umbra::mapper::collect_frames(log, config, umbra::io::LogOptions{});
   const umbra::Trajectory gt = umbra::io::read_tum(truth_path);
