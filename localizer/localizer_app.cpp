@@ -52,8 +52,8 @@ app::Options make_options(Args* a) {
                  "before the first accepted fix get no pose. Until the heading is known (no fit ready yet, or a\n"
                  "start given without heading) the status is initializing: the position with a wide heading\n"
                  "sigma, while the scans are matched to the map there over all headings.");
-  o.value("map", "MAP", "map file written by the mapper (required)", &a->map);
-  o.value("log", "LOG", "CARMEN log, plain or gzip ('-' reads standard input as it arrives), or ROS 1 bag (required)", &a->log);
+  o.value("map", "MAP", "map file written by the mapper", &a->map, true);
+  o.value("log", "LOG", "CARMEN log, plain or gzip ('-' reads standard input as it arrives), or ROS 1 bag", &a->log, true);
   o.value("poses", "CSV", "pose per scan: timestamp,x,y,heading,latitude,longitude,sigma_x,sigma_y,sigma_heading,"
           "status,frame_id,icp_inliers,latency_ms ('-' = stdout, line-buffered)", &a->out.poses);
   o.value("tum", "FILE", "pose per scan as TUM", &a->out.tum);
@@ -245,9 +245,6 @@ int run(int argc, char** argv) {
     std::cout << params.to_yaml("umbra localizer configuration (build/bin/localizer --print-config)");
     return 0;
   }
-  // Checked after --print-config, which needs neither.
-  if (a.map.empty()) throw app::UsageError("missing required option --map (see --help)");
-  if (a.log.empty()) throw app::UsageError("missing required option --log (see --help)");
   RunReport report;
   report.calibration_states = filter::to_string(config.localizer.calibration.states);
   report.map_path = a.map;
