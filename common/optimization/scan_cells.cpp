@@ -13,11 +13,17 @@
 namespace umbra::optimization::scan_detail {
 namespace {
 
+// The normal's angle from the bins' first edge (offset_deg from the x axis), in [0, pi): a
+// line's normal is a direction modulo pi.
+double from_first_edge(const Eigen::Vector2d& n, double offset_deg) {
+  const double angle = std::fmod(std::atan2(n.y(), n.x()) - offset_deg * M_PI / 180.0 + 2.0 * M_PI, M_PI);
+  return angle < 0.0 ? angle + M_PI : angle;
+}
+
 std::uint64_t cell_key(const Eigen::Vector2d& q, const Eigen::Vector2d& n, const ScanAdjustmentConfig& c) {
   const auto ix = static_cast<std::int64_t>(std::floor(q.x() / c.cell_size_m));
   const auto iy = static_cast<std::int64_t>(std::floor(q.y() / c.cell_size_m));
-  double angle = std::fmod(std::atan2(n.y(), n.x()) - c.normal_bin_offset_deg * M_PI / 180.0 + 2.0 * M_PI, M_PI);
-  if (angle < 0.0) angle += M_PI;  // a line's normal: direction modulo pi
+  const double angle = from_first_edge(n, c.normal_bin_offset_deg);
   const int bins = std::max(1, c.normal_bins);
   const auto bin = static_cast<std::int64_t>(std::min(bins - 1, static_cast<int>(angle / M_PI * bins)));
   return (static_cast<std::uint64_t>(ix & 0x1FFFFFF) << 39) ^ (static_cast<std::uint64_t>(iy & 0x1FFFFFF) << 14) ^
@@ -131,14 +137,17 @@ void split_cell(const std::vector<WorldScan>& world, const std::vector<Observati
   }
 }
 
+// The first edge of binning b: 0, normal_bin_offset_deg; 1, half a bin from it (staggered_bins).
+double binning_offset_deg(const ScanAdjustmentConfig& c, int b) {
+  return c.normal_bin_offset_deg + (b == 0 ? 0.0 : 90.0 / std::max(1, c.normal_bins));
+}
+
 // The root cells (max_cell_size_m, per normal bin), each split to lines. Point i of frame k
-// is binned by the normal `bin_normal(k, i)` in binning `binning(k, i)`: 0, the bins from
-// normal_bin_offset_deg, or 1, the bins half a bin from those.
+// is binned by the normal `bin_normal(k, i)` in binning `binning(k, i)` (binning_offset_deg).
 template <class Normal, class Binning>
 Cells split_roots(const std::vector<WorldScan>& world, const ScanAdjustmentConfig& c, Normal bin_normal, Binning binning) {
   ScanAdjustmentConfig root[2] = {c, c};
-  for (auto& r : root) r.cell_size_m = c.max_cell_size_m;
-  root[1].normal_bin_offset_deg += 90.0 / std::max(1, c.normal_bins);
+  for (int b = 0; b < 2; ++b) root[b].cell_size_m = c.max_cell_size_m, root[b].normal_bin_offset_deg = binning_offset_deg(c, b);
   std::unordered_map<std::uint64_t, int> index[2];
   Cells roots;
   std::vector<Eigen::Vector2d> corners;
@@ -159,11 +168,16 @@ Cells split_roots(const std::vector<WorldScan>& world, const ScanAdjustmentConfi
   return out;
 }
 
-// Degrees from `normal` (a direction modulo pi) to the nearest edge of the bins whose first
-// edge is `offset_deg` from the x axis.
-double from_edge_deg(const Eigen::Vector2d& normal, double offset_deg, int bins) {
-  const double width = 180.0 / bins;
-  double a = std::fmod(std::atan2(normal.y(), normal.x()) * 180.0 / M_PI - offset_deg + 720.0, width);
+// Every point binned by its own normal in the first binning: the cells without staggered_bins.
+Cells own_normal_cells(const std::vector<WorldScan>& world, const ScanAdjustmentConfig& c) {
+  return split_roots(
+      world, c, [&](std::size_t k, std::size_t i) { return world[k].normals[i]; }, [](std::size_t, std::size_t) { return 0; });
+}
+
+// The angle from `normal` to the nearest edge of binning b.
+double from_nearest_edge(const Eigen::Vector2d& normal, const ScanAdjustmentConfig& c, int b) {
+  const double width = M_PI / std::max(1, c.normal_bins);
+  const double a = std::fmod(from_first_edge(normal, binning_offset_deg(c, b)), width);
   return std::min(a, width - a);
 }
 
@@ -173,9 +187,7 @@ double from_edge_deg(const Eigen::Vector2d& normal, double offset_deg, int bins)
 // normal (its own when on no line) in whichever of two binnings, half a bin apart, has its
 // edges farther from it, so that all of a wall's points share one bin.
 Cells staggered_cells(const std::vector<WorldScan>& world, const ScanAdjustmentConfig& c) {
-  const double first = c.normal_bin_offset_deg, second = first + 90.0 / std::max(1, c.normal_bins);
-  const Cells pass = split_roots(
-      world, c, [&](std::size_t k, std::size_t i) { return world[k].normals[i]; }, [](std::size_t, std::size_t) { return 0; });
+  const Cells pass = own_normal_cells(world, c);
   std::vector<std::vector<Eigen::Vector2d>> normal(world.size());
   for (std::size_t k = 0; k < world.size(); ++k) normal[k] = world[k].normals;
   for (const auto& cell : pass) {
@@ -184,18 +196,13 @@ Cells staggered_cells(const std::vector<WorldScan>& world, const ScanAdjustmentC
     if (!fit_line(p.q, p.normals, p.variance, c, &mu, &n, false)) continue;
     for (const auto& o : cell) normal[static_cast<std::size_t>(o.frame)][static_cast<std::size_t>(o.point)] = n;
   }
-  const int bins = std::max(1, c.normal_bins);
   return split_roots(
       world, c, [&](std::size_t k, std::size_t i) { return normal[k][i]; },
-      [&](std::size_t k, std::size_t i) {
-        return from_edge_deg(normal[k][i], first, bins) >= from_edge_deg(normal[k][i], second, bins) ? 0 : 1;
-      });
+      [&](std::size_t k, std::size_t i) { return from_nearest_edge(normal[k][i], c, 0) >= from_nearest_edge(normal[k][i], c, 1) ? 0 : 1; });
 }
 
 Cells adaptive_cells(const std::vector<WorldScan>& world, const ScanAdjustmentConfig& c) {
-  if (c.staggered_bins) return staggered_cells(world, c);
-  return split_roots(
-      world, c, [&](std::size_t k, std::size_t i) { return world[k].normals[i]; }, [](std::size_t, std::size_t) { return 0; });
+  return c.staggered_bins ? staggered_cells(world, c) : own_normal_cells(world, c);
 }
 
 // The frames a cell keeps (ascending): all when few, else max_frames spread evenly over them.
