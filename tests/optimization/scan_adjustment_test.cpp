@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <random>
 #include <vector>
 
@@ -238,6 +239,18 @@ struct Frontages {
   PoseGraph graph;
 };
 
+// The graph of `f`'s truth: exact odometry links (sigmas 0.2 m, 0.02 rad) and a fix (0.02 m)
+// at each frame of `fixes`.
+void chain_the_truth(Frontages* f, std::initializer_list<int> fixes) {
+  for (const auto& p : f->truth) f->graph.add_node(p);
+  for (std::size_t k = 1; k < f->truth.size(); ++k)
+    f->graph.add_relative(static_cast<int>(k - 1), static_cast<int>(k), f->truth[k - 1].between(f->truth[k]),
+                          Eigen::Vector3d(0.04, 0.04, 4e-4).asDiagonal().toDenseMatrix());
+  for (int k : fixes)
+    f->graph.add_position(k, Eigen::Vector2d::Zero(), f->truth[static_cast<std::size_t>(k)].translation(),
+                          Eigen::Matrix2d::Identity() * 4e-4);
+}
+
 Frontages frontages() {
   std::mt19937 rng(5);
   const std::vector<Segment> world = {{{1, 8.0}, {13, 8.0}},  {{1, 8.0}, {1, 12}},     {{13, 8.0}, {13, 12}},
@@ -246,13 +259,7 @@ Frontages frontages() {
   Frontages f;
   for (int k = 0; k <= 60; ++k) f.truth.emplace_back(k, 0.0, 0.0);
   for (const auto& p : f.truth) f.scans.push_back(scan_at(p, world, 0.0, &rng, 60.0));
-  for (const auto& p : f.truth) f.graph.add_node(p);
-  for (std::size_t k = 1; k < f.truth.size(); ++k)
-    f.graph.add_relative(static_cast<int>(k - 1), static_cast<int>(k), f.truth[k - 1].between(f.truth[k]),
-                         Eigen::Vector3d(0.04, 0.04, 4e-4).asDiagonal().toDenseMatrix());
-  for (int k : {0, 2, 4, 56, 58, 60})
-    f.graph.add_position(k, Eigen::Vector2d::Zero(), f.truth[static_cast<std::size_t>(k)].translation(),
-                         Eigen::Matrix2d::Identity() * 4e-4);
+  chain_the_truth(&f, {0, 2, 4, 56, 58, 60});
   return f;
 }
 
@@ -292,7 +299,6 @@ TEST(ScanAdjustment, FrontagesPartAtTheGapBetweenThem) {
   EXPECT_LT(error, 0.002);
 }
 
-
 // One wall along the drive, its normal on a normal bin's edge (the x axis' normal, 90 deg,
 // with 8 bins from 0 deg) and the points' normals 3 deg noisy: the default bins split its
 // points between two bins, two half-lines; staggered bins keep them in one line.
@@ -307,12 +313,7 @@ TEST(ScanAdjustment, AWallOnABinEdgeStaysOneLineWithStaggeredBins) {
     for (auto& n : s.normals) n = Pose2(0.0, 0.0, turn(rng)).rotate(n);
     f.scans.push_back(std::move(s));
   }
-  for (const auto& p : f.truth) f.graph.add_node(p);
-  for (std::size_t k = 1; k < f.truth.size(); ++k)
-    f.graph.add_relative(static_cast<int>(k - 1), static_cast<int>(k), f.truth[k - 1].between(f.truth[k]),
-                         Eigen::Vector3d(0.04, 0.04, 4e-4).asDiagonal().toDenseMatrix());
-  for (int k : {0, 40}) f.graph.add_position(k, Eigen::Vector2d::Zero(), f.truth[static_cast<std::size_t>(k)].translation(),
-                                             Eigen::Matrix2d::Identity() * 4e-4);
+  chain_the_truth(&f, {0, 40});
   ScanAdjustmentConfig config;
   config.point_sigma_m = 0.02;
   ScanAdjustmentResult split, staggered;
