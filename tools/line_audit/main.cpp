@@ -13,12 +13,14 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/options.hpp"
 #include "app/run_main.hpp"
 #include "config/param_set.hpp"
+#include "eval/association.hpp"
 #include "io/map_file.hpp"
 #include "io/pose_file.hpp"
 #include "mapper/mapper_config.hpp"
@@ -34,21 +36,23 @@ struct LineRow {
   opt_detail::CellLine line;
 };
 
-// The frames' poses: the map's, or the truth's at the frames' timestamps (within 1 ms;
-// frames without one are left out).
+// The frames' poses: the map's, or the truth's at the frames' timestamps (eval::associate's
+// exact matches, within 1 ms; frames without one are left out), in the map's order.
 void frames_at(const umbra::Map& map, const std::string& truth_path, std::vector<const umbra::ScanPoints*>* scans,
                std::vector<umbra::Pose2>* poses) {
-  umbra::Trajectory gt;
-  if (!truth_path.empty()) gt = umbra::io::read_tum(truth_path);
-  for (const auto& f : map.frames) {
-    if (truth_path.empty()) {
-      scans->push_back(&f.scan), poses->push_back(f.pose);
-      continue;
-    }
-    const auto it = std::lower_bound(gt.begin(), gt.end(), f.timestamp_s - 1e-3,
-                                     [](const umbra::TimedPose& p, double v) { return p.timestamp_s < v; });
-    if (it != gt.end() && std::abs(it->timestamp_s - f.timestamp_s) <= 1e-3) scans->push_back(&f.scan), poses->push_back(it->pose);
+  std::vector<std::optional<umbra::Pose2>> at(map.frames.size());
+  for (std::size_t k = 0; k < map.frames.size(); ++k) at[k] = map.frames[k].pose;
+  if (!truth_path.empty()) {
+    umbra::Trajectory frame_poses;
+    for (const auto& f : map.frames) frame_poses.push_back({f.timestamp_s, f.pose});
+    umbra::eval::AssociationConfig exact_only;
+    exact_only.max_gap_s = 0.0;  // no interpolation
+    at.assign(map.frames.size(), std::nullopt);
+    for (const auto& pair : umbra::eval::associate(umbra::io::read_tum(truth_path), frame_poses, exact_only).pairs)
+      at[pair.estimate_index] = pair.reference;
   }
+  for (std::size_t k = 0; k < map.frames.size(); ++k)
+    if (at[k]) scans->push_back(&map.frames[k].scan), poses->push_back(*at[k]);
 }
 
 LineRow measure(const opt_detail::CellLine& line, const umbra::optimization::ScanAdjustmentConfig& c) {
