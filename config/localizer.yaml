@@ -271,6 +271,39 @@ recovery:
   # ... and in heading [rad] ([1e-04, 3.2])
   max_sigma_rotation_rad: 0.02
 
+map_wide:
+  correlative:
+    # correlative search: finest translation step and grid cell [m] ([0.005, 10.0])
+    resolution_m: 0.2
+    # likelihood field blur [m] ([0.001, 10.0])
+    sigma_m: 0.2
+    # branch-and-bound pyramid levels [count] ([1.0, 12.0])
+    levels: 5
+    # source points farther than this are left out [m] ([0.1, 1000.0])
+    max_source_range_m: 20.0
+    # the source is thinned to at most this many [points] ([1.0, 1e+05])
+    max_source_points: 200
+    # mean likelihood below this: no match ([0.0, 1.0])
+    min_score: 0.6
+  # failed widest rounds of the recovery about the prediction before the search over the whole map begins (0: never) [rounds] ([0.0, 1000.0])
+  after_widest_rounds: 1
+  # share of the searching scans the map-wide search takes once due (the rest: the recovery about the prediction) ([0.0, 1.0])
+  scan_share: 0.5
+  # the map frames' positions are thinned to search centres this far apart (each axis) [m] ([0.1, 1000.0])
+  centre_spacing_m: 4.0
+  # each centre is searched +- this over all headings (a vehicle within window_m - centre_spacing_m of a map frame is covered) [m] ([0.1, 1000.0])
+  window_m: 6.0
+  # the first ring: centres within this of the prediction [m] ([0.1, 1e+06])
+  first_ring_m: 16.0
+  # each next ring reaches this many times as far ([1.01, 100.0])
+  ring_growth: 2.0
+  # the heading circle of a centre is searched in parts of at most this half-width [rad] ([0.01, 3.2])
+  part_half_width_rad: 0.8
+  # one scan's piece scores at most about this many top-level candidates (a part that needs more is sliced) [candidates] ([1.0, 1e+08])
+  max_candidates_per_scan: 12000
+  # matchable scans that must confirm a map-wide hit beyond recovery.max_translation_m of the prediction (fusion.confirm_scans for others) [scans] ([1.0, 10000.0])
+  confirm_scans: 10
+
 tracking_search:
   # where tracking ICP does not verify, search the prediction's uncertainty and refine by ICP (true | false)
   enabled: true

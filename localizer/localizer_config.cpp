@@ -15,6 +15,7 @@ config::ParamSet bind(LocalizerProgramConfig& c) {
   config::bind(p, "odometry_calibration", c.localizer.calibration);
   config::bind_fusion(p, "fusion", c.localizer);
   config::bind(p, "recovery", c.localizer.recovery);
+  config::bind(p, "map_wide", c.localizer.map_wide);
   config::bind(p, "tracking_search", c.localizer.tracking_search);
   config::bind(p, "heading_search", c.localizer.heading_search);
   config::bind(p, "gps", c.gps_filter);

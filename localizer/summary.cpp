@@ -41,9 +41,11 @@ std::string format_summary(const RunReport& r) {
              ull(s.scans), share(s.matched, s.scans), share(s.odometry, s.scans), share(s.lost, s.scans),
              share(s.initializing, s.scans));
   out += format("  details    %llu not matchable (invalid ranges / too few points), %llu outside the map, %llu gated, "
-             "%llu dropped (time did not advance), %llu recovery searches, %llu re-acquisitions, %llu heading-search "
+             "%llu dropped (time did not advance), %llu recovery searches (%llu map-wide), %llu re-acquisitions (%llu "
+             "map-wide), %llu heading-search "
              "hits (%llu not confirmed), %llu numerical failures, %llu tracking searches (%llu verified)\n",
-             ull(s.skipped), ull(s.outside_map), ull(s.gated), ull(s.dropped), ull(s.searches), ull(s.recoveries),
+             ull(s.skipped), ull(s.outside_map), ull(s.gated), ull(s.dropped), ull(s.searches), ull(s.map_wide_searches), ull(s.recoveries),
+             ull(s.map_wide_recoveries),
              ull(s.heading_hits), ull(s.heading_rejected), ull(s.numerical_failures), ull(s.tracking_searches),
              ull(s.tracking_hits));
   if (r.calibration_states != "none") {

@@ -115,6 +115,27 @@ void bind(ParamSet& p, const std::string& prefix, localization::RecoveryConfig& 
   p.add(k + "max_sigma_rotation_rad", &c.max_sigma_rotation_rad, {0.0001, 3.2}, "rad", "... and in heading");
 }
 
+void bind(ParamSet& p, const std::string& prefix, localization::MapWideConfig& c) {
+  const std::string k = prefix + ".";
+  config::bind(p, k + "correlative", c.correlative);
+  p.add(k + "after_widest_rounds", &c.after_widest_rounds, {0, 1000}, "rounds",
+        "failed widest rounds of the recovery about the prediction before the search over the whole map begins (0: never)");
+  p.add(k + "scan_share", &c.scan_share, {0.0, 1.0}, "",
+        "share of the searching scans the map-wide search takes once due (the rest: the recovery about the prediction)");
+  p.add(k + "centre_spacing_m", &c.centre_spacing_m, {0.1, 1000.0}, "m",
+        "the map frames' positions are thinned to search centres this far apart (each axis)");
+  p.add(k + "window_m", &c.window_m, {0.1, 1000.0}, "m",
+        "each centre is searched +- this over all headings (a vehicle within window_m - centre_spacing_m of a map frame is covered)");
+  p.add(k + "first_ring_m", &c.first_ring_m, {0.1, 1e6}, "m", "the first ring: centres within this of the prediction");
+  p.add(k + "ring_growth", &c.ring_growth, {1.01, 100.0}, "", "each next ring reaches this many times as far");
+  p.add(k + "part_half_width_rad", &c.part_half_width_rad, {0.01, 3.2}, "rad",
+        "the heading circle of a centre is searched in parts of at most this half-width");
+  p.add(k + "max_candidates_per_scan", &c.max_candidates_per_scan, {1, 100000000}, "candidates",
+        "one scan's piece scores at most about this many top-level candidates (a part that needs more is sliced)");
+  p.add(k + "confirm_scans", &c.confirm_scans, {1, 10000}, "scans",
+        "matchable scans that must confirm a map-wide hit beyond recovery.max_translation_m of the prediction (fusion.confirm_scans for others)");
+}
+
 void bind(ParamSet& p, const std::string& prefix, localization::TrackingSearchConfig& c) {
   const std::string k = prefix + ".";
   p.add(k + "enabled", &c.enabled, "where tracking ICP does not verify, search the prediction's uncertainty and refine by ICP");

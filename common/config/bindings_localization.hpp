@@ -12,6 +12,7 @@
 #include "localization/initialization.hpp"
 #include "localization/localizer.hpp"
 #include "localization/map_matcher.hpp"
+#include "localization/map_wide_search.hpp"
 #include "localization/recovery.hpp"
 
 namespace umbra::config {
@@ -23,6 +24,8 @@ void bind(ParamSet& p, const std::string& prefix, filter::OdometryCalibrationCon
 void bind(ParamSet& p, const std::string& prefix, localization::MapMatcherConfig& c);
 /// The widening search, including its correlative matcher under PREFIX.correlative.
 void bind(ParamSet& p, const std::string& prefix, localization::RecoveryConfig& c);
+/// The recovery over the whole map once lost for long (localization/map_wide_search.hpp).
+void bind(ParamSet& p, const std::string& prefix, localization::MapWideConfig& c);
 /// The search where tracking ICP fails (localization/tracking_search.hpp).
 void bind(ParamSet& p, const std::string& prefix, localization::TrackingSearchConfig& c);
 /// The heading search of a start without heading (localization/heading_search.hpp).

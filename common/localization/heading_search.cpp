@@ -60,7 +60,7 @@ HeadingSearchStep HeadingSearch::step(const MapMatcher& matcher, const MapCloud&
   const bool searchable = static_cast<int>(grid->points()) >= recovery_.min_reference_points;
   if (build && searchable) return s;  // searched on the next scan
   s.part = next_;
-  if (++slice_ >= part_slices_) slice_ = 0, next_ = (next_ + 1) % parts_;
+  if (++slice_ >= part_slices_) slice_ = 0, next_ = (next_ + 1) % parts_, ++parts_done_;
   if (!searchable) return s;
   s.searched = true;
   s.search = registration::correlative_match(grid->grid(), scan, centre, {s.window_m, half}, recovery_.correlative);

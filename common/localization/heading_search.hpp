@@ -73,7 +73,9 @@ class HeadingSearch {
   /// (the start's work, before its first scan, so that scan searches).
   void prepare(const MapCloud& cloud, SearchGrid* grid) const;
   /// Back to the first heading part, no guess, no hit pending.
-  void restart() { next_ = 0, slice_ = 0, has_guess_ = false, pending_ = false; }
+  void restart() { next_ = 0, slice_ = 0, parts_done_ = 0, has_guess_ = false, pending_ = false; }
+  /// Every part of the circle searched since restart(), and no hit left to verify.
+  bool swept() const { return parts_done_ >= parts_ && !pending_; }
   /// The heading part the next step searches.
   int next_part() const { return next_; }
   /// A guess of the odometry frame's heading in the map (map heading = odometry heading
@@ -106,6 +108,7 @@ class HeadingSearch {
   int next_ = 0;
   int slice_ = 0;        ///< the next slice of part next_
   int part_slices_ = 1;  ///< slices of the part being searched (fixed when it begins)
+  int parts_done_ = 0;   ///< parts searched to their last slice since restart()
   Eigen::Vector2d position_ = Eigen::Vector2d::Zero();
   double sigma_m_ = 1.0;
   Pose2 odometry_;

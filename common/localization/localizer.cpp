@@ -23,6 +23,7 @@ Localizer::Localizer(const Map& map, const LocalizerConfig& config)
       matcher_(std::make_unique<MapMatcher>(map, config.matcher)),
       cloud_(map, config.recovery.cloud_cell_m),
       recovery_(config.recovery),
+      map_wide_(config.map_wide, config.recovery, map_wide_centres(map, config.map_wide.centre_spacing_m)),
       heading_search_(config.heading_search, config.recovery),
       mounting_(map.mounting),
       ukf_(config.ukf, config.calibration, config.matcher.unobserved_sigma_m),
@@ -30,6 +31,9 @@ Localizer::Localizer(const Map& map, const LocalizerConfig& config)
   // The storage of the searches' map grid (the reach of a search, see recovery.cpp).
   const RecoveryConfig& rc = config.recovery;
   grid_.reserve(rc.correlative.max_source_range_m + rc.grid_reserve_window_m + 1.0 + rc.grid_margin_m, rc.correlative);
+  const MapWideConfig& mw = config.map_wide;
+  if (map_wide_.enabled())
+    map_wide_grid_.reserve(mw.correlative.max_source_range_m + mw.window_m + 1.0 + rc.grid_margin_m, mw.correlative);
 }
 
 void Localizer::initialize(const Pose2& pose, const Eigen::Matrix3d& covariance, const Pose2& odometry) {
@@ -40,7 +44,7 @@ void Localizer::initialize(const Pose2& pose, const Eigen::Matrix3d& covariance,
   verified_once_ = false;
   probation_left_ = 0;
   since_accepted_ = 0;
-  recovery_.reset();
+  restart_search();
   heading_unknown_ = initial_probation_ = false;
   map_covariance_.setZero();
 }
@@ -172,7 +176,7 @@ void Localizer::track(double max_sigma_m, ScanResult* r) {
   }
   if (probation_left_ == 0) return;
   if (r->fused && r->inlier_ratio >= config_.recovery.min_inlier_ratio) {
-    if (--probation_left_ == 0) ++stats_.jumps_confirmed, recovery_.reset(), initial_probation_ = false;
+    if (--probation_left_ == 0) ++stats_.jumps_confirmed, restart_search(), initial_probation_ = false;
     return;
   }
   if (++probation_misses_ <= config_.probation_max_misses) return;
@@ -226,9 +230,50 @@ void Localizer::search_heading(const Pose2& odometry, ScanResult* r) {
   probation_misses_ = 0;
 }
 
+void Localizer::restart_search() {
+  recovery_.reset();
+  map_wide_.reset();
+  map_wide_turns_ = 0;
+}
+
+// Once the recovery about the prediction has failed its widest window
+// after_widest_rounds times, the searching scans are shared: scan_share of them (half)
+// for the map-wide search, the rest, first, for the recovery (a hit of its verified
+// first). A vehicle coasting through an unmapped stretch is found about its prediction
+// at that much less speed; a kidnapped or long lost one anywhere in the map.
+bool Localizer::map_wide_due() {
+  if (!map_wide_.enabled() || recovery_.pending() || recovery_.widest_rounds() < config_.map_wide.after_widest_rounds)
+    return false;
+  // Bresenham's spread of scan_share over the searching scans.
+  const double share = std::clamp(config_.map_wide.scan_share, 0.0, 1.0);
+  const long before = static_cast<long>(std::floor(map_wide_turns_ * share));
+  ++map_wide_turns_;
+  return static_cast<long>(std::floor(map_wide_turns_ * share)) > before;
+}
+
+RecoveryAttempt Localizer::map_wide_piece(ScanResult* r) {
+  const MapWideStep s = map_wide_.step(*matcher_, cloud_, &map_wide_grid_, points_, ukf_.pose());
+  r->map_wide = true;
+  stats_.map_wide_searches += s.piece.searched;
+  RecoveryAttempt a;
+  a.built_grid = s.piece.built_grid;
+  a.searched = s.piece.searched;
+  a.found = s.piece.found;
+  a.verified_hit = s.piece.verified_hit;
+  a.recovered = s.piece.recovered;
+  a.window.window.translation_m = s.piece.window_m;
+  a.window.round = -1;
+  a.search = s.piece.search;
+  a.match = s.piece.match;
+  return a;
+}
+
 void Localizer::search(ScanResult* r) {
   r->searching = true;
-  const RecoveryAttempt a = recovery_.step(*matcher_, cloud_, &grid_, points_, matcher_->prior(ukf_.pose(), ukf_.pose_covariance()));
+  const RecoveryAttempt a =
+      map_wide_due()
+          ? map_wide_piece(r)
+          : recovery_.step(*matcher_, cloud_, &grid_, points_, matcher_->prior(ukf_.pose(), ukf_.pose_covariance()));
   r->searched = a.searched;
   r->search_window_m = a.window.window.translation_m;
   r->search_score = a.search.found ? a.search.score : 0.0;
@@ -242,23 +287,33 @@ void Localizer::search(ScanResult* r) {
     return;
   }
   ++stats_.recoveries;
+  stats_.map_wide_recoveries += r->map_wide;
   const Eigen::Matrix3d noise = measurement_noise(a.match, config_);
   record(a.match, r);
   searching_ = false;
-  // Explained by the prediction's uncertainty: an ordinary update. Else a jump.
-  const filter::CalibratedUpdateResult u = ukf_.update(a.match.pose, noise);
-  r->mahalanobis2 = u.mahalanobis2;
-  r->observed_dimensions = u.observed.dimensions;
-  if (u.accepted) {
-    scan_observed_ = u.observed;
-    recovery_.reset();
-    return;
+  // Explained by the prediction's uncertainty: an ordinary update. Else a jump. A
+  // map-wide hit beyond the recovery's widest window about the prediction is always a
+  // jump, on the longer probation: it was not looked for about the prediction, whose
+  // gate (wide after a long coast) says nothing of it. Inside that window it is what the
+  // recovery could have found, and is taken as the recovery's hits are.
+  const bool beyond_recovery =
+      r->map_wide && translation_distance(a.match.pose, ukf_.pose()) > config_.recovery.max_translation_m;
+  if (!beyond_recovery) {
+    const filter::CalibratedUpdateResult u = ukf_.update(a.match.pose, noise);
+    r->mahalanobis2 = u.mahalanobis2;
+    r->observed_dimensions = u.observed.dimensions;
+    if (u.accepted) {
+      scan_observed_ = u.observed;
+      restart_search();
+      return;
+    }
   }
   // A jump: the pose restarts at the match, the odometry calibration is kept.
   fallback_ = ukf_;
   ukf_.reset_pose(a.match.pose, noise);
   scan_observed_ = ukf_.observe(a.match.pose, noise);
-  probation_left_ = std::max(1, config_.confirm_scans);
+  r->observed_dimensions = scan_observed_.dimensions;
+  probation_left_ = std::max(1, beyond_recovery ? config_.map_wide.confirm_scans : config_.confirm_scans);
   probation_misses_ = 0;
 }
 
@@ -303,7 +358,7 @@ void Localizer::finish_tracking(ScanResult* r) {
       r->probation_failed = true;
       r->fused = r->matched = false;
     }
-    recovery_.reset();
+    restart_search();
   }
   r->on_probation = probation_left_ > 0;
   r->pose = ukf_.pose();
@@ -353,7 +408,7 @@ ScanResult Localizer::process(const LaserScan& scan, const Pose2& odometry) {
     // the filter's sigma across the directions the match constrains within lost_sigma_m.
     if (verified_once_) {
       track(config_.lost_sigma_m, &r);
-      if (r.fused) searching_ = false, recovery_.reset();
+      if (r.fused) searching_ = false, restart_search();
     }
     if (!r.fused) search(&r);
   } else {

@@ -22,8 +22,9 @@
 // while matching across it goes on; the search could not do better there.
 // Two modes: tracking (the above) and searching. The localizer searches from its start
 // until the first verified match, and whenever lost: each scan runs one step of the
-// widening correlative search about the dead-reckoned prediction (recovery.hpp) instead
-// of tracking ICP (after a first verified match, a lost filter first tries tracking ICP,
+// widening correlative search about the dead-reckoned prediction (recovery.hpp), once
+// its widest window has failed by turns with rings of a search over the whole map
+// (map_wide_search.hpp), instead of tracking ICP (after a first verified match, a lost filter first tries tracking ICP,
 // and fuses its match if the position sigma across the directions the match constrains
 // is within lost_sigma_m: coasting through an unmapped or featureless stretch ends as
 // soon as a match passes the gate). A verified hit that the prediction's uncertainty explains (inside the gate) is
@@ -67,6 +68,7 @@
 #include "localization/heading_search.hpp"
 #include "localization/map_cloud.hpp"
 #include "localization/map_matcher.hpp"
+#include "localization/map_wide_search.hpp"
 #include "localization/process_model.hpp"
 #include "localization/recovery.hpp"
 #include "localization/tracking_search.hpp"
@@ -86,6 +88,7 @@ struct LocalizerConfig {
   filter::OdometryCalibrationConfig calibration;  ///< the odometry errors the UKF estimates
   MapMatcherConfig matcher;
   RecoveryConfig recovery;
+  MapWideConfig map_wide;  ///< the recovery over the whole map once lost for long
   HeadingSearchConfig heading_search;  ///< a start without a heading
   /// The ICP covariance is optimistic (correlated residuals, map errors): it is
   /// multiplied by this to become the UKF's measurement noise.
@@ -145,6 +148,7 @@ struct ScanResult {
   bool searched = false;      ///< a correlative recovery search ran
   double search_window_m = 0.0;  ///< its translation half-width
   double search_score = 0.0;     ///< its best score (0..1; 0 when nothing found)
+  bool map_wide = false;      ///< the search was a piece of the map-wide search (map_wide_search.hpp)
   bool recovered = false;     ///< the recovery re-acquired the map this scan
   bool heading_search = false;  ///< the scan was handled by the heading search of a start without heading
   bool on_probation = false;  ///< after a re-acquisition jump, not yet confirmed
@@ -176,6 +180,7 @@ struct LocalizerStats {
   std::uint64_t matched = 0, odometry = 0, lost = 0, initializing = 0;
   std::uint64_t gated = 0;
   std::uint64_t searches = 0, recoveries = 0, jumps_confirmed = 0, jumps_rejected = 0;
+  std::uint64_t map_wide_searches = 0, map_wide_recoveries = 0;  ///< of the searches and recoveries: map-wide ones
   std::uint64_t heading_hits = 0, heading_rejected = 0;  ///< heading-search hits, and those not confirmed
   std::uint64_t numerical_failures = 0;
   std::uint64_t tracking_searches = 0, tracking_hits = 0;  ///< tracking searches, and those whose hit verified
@@ -225,6 +230,9 @@ class Localizer {
   void fuse(const MapMatch& m, double max_sigma_m, ScanResult* r);
   void track(double max_sigma_m, ScanResult* r);
   void search(ScanResult* r);
+  void restart_search();
+  bool map_wide_due();
+  RecoveryAttempt map_wide_piece(ScanResult* r);
   void search_heading(const Pose2& odometry, ScanResult* r);
   void record(const MapMatch& m, ScanResult* r);
   void back_to_heading_search();
@@ -236,6 +244,9 @@ class Localizer {
   MapCloud cloud_;
   SearchGrid grid_;  ///< the map grid the recovery and the heading search share (one runs per scan)
   Recovery recovery_;
+  MapWideSearch map_wide_;
+  SearchGrid map_wide_grid_;  ///< the map-wide search's grid (its own resolution)
+  long map_wide_turns_ = 0;  ///< searching scans since the map-wide search became due
   HeadingSearch heading_search_;
   bool heading_unknown_ = false;    ///< started by position alone, no hit yet
   bool initial_probation_ = false;  ///< the probation pending is that of a heading-search hit

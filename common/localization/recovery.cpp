@@ -104,7 +104,7 @@ RecoveryAttempt Recovery::step(const MapMatcher& matcher, const MapCloud& cloud,
   a.built_grid = build;
   const bool searchable = static_cast<int>(grid->points()) >= config_.min_reference_points;
   if (build && searchable) return a;  // searched on the next scan
-  next_ = next_ + 1 < schedule_.size() ? next_ + 1 : last_round_begin_;
+  if (++next_ >= schedule_.size()) next_ = last_round_begin_, ++widest_rounds_;
   if (!searchable) return a;
   a.searched = true;
   a.search = registration::correlative_match(grid->grid(), scan, centre, a.window.window, config_.correlative);

@@ -96,7 +96,7 @@ class Recovery {
  public:
   explicit Recovery(const RecoveryConfig& config);
   /// Back to the first window, a new anchor, no hit pending.
-  void reset() { next_ = 0, has_anchor_ = false, pending_ = false, probed_ = false; }
+  void reset() { next_ = 0, widest_rounds_ = 0, has_anchor_ = false, pending_ = false, probed_ = false; }
   /// One step about the prediction (`prediction.guess`; its sigmas the ICP prior of the
   /// probe): the first of a new search (probe_prediction) the ICP refinement and
   /// verification of the prediction itself; with a hit from the last
@@ -107,6 +107,10 @@ class Recovery {
   RecoveryAttempt step(const MapMatcher& matcher, const MapCloud& cloud, SearchGrid* grid, const ScanPoints& scan,
                        const registration::IcpPrior& prediction);
   std::size_t position() const { return next_; }
+  /// Rounds of the widest window searched to their end since reset().
+  int widest_rounds() const { return widest_rounds_; }
+  /// A hit found on the last step waits for this step's verification.
+  bool pending() const { return pending_; }
   const std::vector<RecoveryWindow>& schedule() const { return schedule_; }
   const RecoveryConfig& config() const { return config_; }
 
@@ -115,6 +119,7 @@ class Recovery {
   std::vector<RecoveryWindow> schedule_;
   std::size_t next_ = 0;
   std::size_t last_round_begin_ = 0;
+  int widest_rounds_ = 0;
   bool has_anchor_ = false;
   Pose2 anchor_;  ///< the prediction when the search began
   bool pending_ = false;  ///< a hit found last step, to verify

@@ -28,8 +28,8 @@ int recovery_main(int argc, char** argv) {
                  "Prints one line: scans, first_matched (index of the first scan whose status is matched, -1\n"
                  "if none), error_at_first_m, max_matched_error_m (largest error of a scan saying matched),\n"
                  "false_matched (scans that said matched with an error above --wrong, default 0.3 m),\n"
-                 "travelled_m (ground-truth path length up to the first match). Positions from the CSV's\n"
-                 "latitude/longitude.");
+                 "travelled_m (ground-truth path length up to the first match), matched_ok (scans that said\n"
+                 "matched within --wrong). Positions from the CSV's latitude/longitude.");
   o.positional("GT.tum", "ground truth, metres east/north of ORIGIN", &gt_path);
   o.positional("ORIGIN", "origin file", &origin);
   o.positional("POSES.csv", "localizer --poses output", &poses);
@@ -42,7 +42,7 @@ int recovery_main(int argc, char** argv) {
   const auto status_col = std::find(t.extra_columns.begin(), t.extra_columns.end(), "status");
   if (status_col == t.extra_columns.end()) throw ParseError(poses, 1, "status", "no status column");
   const std::size_t sc = static_cast<std::size_t>(status_col - t.extra_columns.begin());
-  int first = -1, scans = 0, false_matched = 0;
+  int first = -1, scans = 0, false_matched = 0, matched_ok = 0;
   double first_error = 0.0, worst_after = 0.0, travelled = 0.0;
   const TimedPose* previous = nullptr;
   for (const io::PoseRow& r : t.rows) {
@@ -54,12 +54,15 @@ int recovery_main(int argc, char** argv) {
     if (first < 0 && previous) travelled += translation_distance(previous->pose, g->pose);
     previous = g;
     if (matched && e > wrong_m) ++false_matched;
+    if (matched && e <= wrong_m) ++matched_ok;
     if (matched && first < 0) first = scans, first_error = e;
     if (matched) worst_after = std::max(worst_after, e);
     ++scans;
   }
-  std::printf("scans %d first_matched %d error_at_first_m %.3f max_matched_error_m %.3f false_matched %d travelled_m %.1f\n",
-              scans, first, first_error, worst_after, false_matched, travelled);
+  std::printf(
+      "scans %d first_matched %d error_at_first_m %.3f max_matched_error_m %.3f false_matched %d travelled_m %.1f "
+      "matched_ok %d\n",
+      scans, first, first_error, worst_after, false_matched, travelled, matched_ok);
   return 0;
 }
 

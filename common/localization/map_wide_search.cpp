@@ -1,0 +1,118 @@
+#include "localization/map_wide_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+#include <utility>
+
+namespace umbra::localization {
+
+std::vector<Eigen::Vector2d> map_wide_centres(const Map& map, double spacing_m) {
+  std::vector<Eigen::Vector2d> kept;
+  const double s = std::max(1e-3, spacing_m);
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
+  const auto key = [](std::int64_t i, std::int64_t j) { return i * 73856093LL ^ j * 19349663LL; };
+  for (const MapFrame& f : map.frames) {
+    const Eigen::Vector2d p = f.pose.translation();
+    if (!p.allFinite()) continue;
+    const auto i = static_cast<std::int64_t>(std::floor(p.x() / s));
+    const auto j = static_cast<std::int64_t>(std::floor(p.y() / s));
+    bool near = false;
+    for (std::int64_t di = -1; di <= 1 && !near; ++di)
+      for (std::int64_t dj = -1; dj <= 1 && !near; ++dj) {
+        const auto it = cells.find(key(i + di, j + dj));
+        if (it == cells.end()) continue;
+        for (std::size_t c : it->second) near = near || (kept[c] - p).cwiseAbs().maxCoeff() < s;
+      }
+    if (near) continue;
+    cells[key(i, j)].push_back(kept.size());
+    kept.push_back(p);
+  }
+  return kept;
+}
+
+namespace {
+
+// The heading search of one centre: a window of ±window_m (plus the lever arm of the
+// path driven since the centre began, up to twice that), its hits bounded in covariance.
+HeadingSearchConfig centre_search(const MapWideConfig& c, const RecoveryConfig& recovery) {
+  HeadingSearchConfig h;
+  h.part_half_width_rad = c.part_half_width_rad;
+  h.position_sigmas = 1.0;
+  h.min_translation_m = c.window_m;
+  h.max_translation_m = 2.0 * c.window_m;
+  h.grid_margin_m = recovery.grid_margin_m;
+  h.max_candidates_per_scan = c.max_candidates_per_scan;
+  h.bounded_covariance = true;
+  return h;
+}
+
+// The recovery's tests and grid margin with the map-wide search's correlative matcher.
+RecoveryConfig centre_recovery(const MapWideConfig& c, RecoveryConfig recovery) {
+  recovery.correlative = c.correlative;
+  return recovery;
+}
+
+}  // namespace
+
+MapWideSearch::MapWideSearch(const MapWideConfig& config, const RecoveryConfig& recovery,
+                             std::vector<Eigen::Vector2d> centres)
+    : config_(config), search_(centre_search(config, recovery), centre_recovery(config, recovery)), centres_(std::move(centres)) {}
+
+void MapWideSearch::reset() {
+  queue_.clear();
+  at_ = 0;
+  in_centre_ = false;
+  ring_ = 0;
+}
+
+void MapWideSearch::begin_ring(const Eigen::Vector2d& from) {
+  double farthest = 0.0;
+  for (const Eigen::Vector2d& c : centres_) farthest = std::max(farthest, (c - from).norm());
+  const double growth = std::max(1.0 + 1e-9, config_.ring_growth);
+  for (int guard = 0; guard < 256; ++guard) {
+    const double outer = config_.first_ring_m * std::pow(growth, ring_);
+    const double inner = ring_ == 0 ? -1.0 : outer / growth;
+    std::vector<std::pair<double, std::size_t>> in;
+    for (std::size_t k = 0; k < centres_.size(); ++k) {
+      const double d = (centres_[k] - from).norm();
+      if (d > inner && d <= outer) in.emplace_back(d, k);
+    }
+    last_ring_ = outer >= farthest;
+    if (!in.empty()) {
+      std::sort(in.begin(), in.end());
+      queue_.clear();
+      for (const auto& [d, k] : in) queue_.push_back(k);
+      at_ = 0;
+      return;
+    }
+    ring_ = last_ring_ ? 0 : ring_ + 1;  // an empty ring: the next one
+  }
+}
+
+void MapWideSearch::begin_centre(const Pose2& predicted) {
+  search_.set_anchor(centres_[queue_[at_]], config_.window_m, predicted);
+  search_.restart();
+  search_.set_heading_guess(0.0);  // the predicted heading's part first
+  in_centre_ = true;
+}
+
+MapWideStep MapWideSearch::step(const MapMatcher& matcher, const MapCloud& cloud, SearchGrid* grid,
+                                const ScanPoints& scan, const Pose2& predicted) {
+  MapWideStep out;
+  if (centres_.empty() || scan.empty()) return out;
+  if (!in_centre_) {
+    if (at_ >= queue_.size()) begin_ring(predicted.translation());
+    begin_centre(predicted);
+  }
+  out.centre = static_cast<int>(queue_[at_]);
+  out.ring = ring_;
+  out.piece = search_.step(matcher, cloud, grid, scan, predicted);
+  if (!search_.swept()) return out;
+  in_centre_ = false;
+  if (++at_ >= queue_.size()) ring_ = last_ring_ ? 0 : ring_ + 1;  // the ring swept: the next one
+  return out;
+}
+
+}  // namespace umbra::localization

@@ -1,0 +1,88 @@
+#pragma once
+// The map-wide search of a localizer lost for long: the recovery (recovery.hpp) looks at
+// most max_translation_m about the dead-reckoned prediction (its lever arm widens that to
+// max_window_m), so a vehicle whose dead reckoning drifted farther, or that was carried
+// or started far from where it thinks, is never found again. Once the recovery's widest
+// round has failed (after_widest_rounds), the localizer gives a share of the searching
+// scans (scan_share) to a search over the map itself: the map frames' positions, thinned
+// to centres centre_spacing_m apart, taken ring by ring about the prediction
+// (first_ring_m, each next ring ring_growth times as far), nearest first, the first ring
+// again after the one that holds the farthest centre. Each centre is searched over the
+// whole heading circle by the search of a start without heading (heading_search.hpp: a
+// ±window_m window about the centre, one part or slice of the circle per scan, so a
+// searching scan costs what one piece costs), on a coarser grid of its own. A hit is
+// verified with the recovery's tests and its covariance bound; one beyond the recovery's
+// window about the prediction is confirmed on a longer probation (confirm_scans).
+#include <Eigen/Core>
+#include <cstddef>
+#include <vector>
+
+#include "core/map.hpp"
+#include "localization/heading_search.hpp"
+
+namespace umbra::localization {
+
+struct MapWideConfig {
+  /// The search of each centre, coarser than the recovery's (0.10 m): a whole heading
+  /// circle in a few pieces, the ICP refinement takes the hit the rest of the way.
+  registration::CorrelativeConfig correlative = {0.20, 0.20, 5, 20.0, 200, 0.6};
+  /// Widest rounds of the recovery about the prediction, without a re-acquisition,
+  /// before the map-wide search begins (0: no map-wide search).
+  int after_widest_rounds = 1;
+  /// The share of the searching scans it takes from then on (the rest stay with the
+  /// recovery about the prediction, which finds a vehicle coasting back into the map).
+  double scan_share = 0.5;
+  double centre_spacing_m = 4.0;  ///< map frame positions thinned to centres this far apart (each axis)
+  /// ± about each centre: a vehicle within window_m - centre_spacing_m of a map frame's
+  /// position is inside some centre's window.
+  double window_m = 6.0;
+  double first_ring_m = 16.0;  ///< the first ring: centres within this of the prediction
+  double ring_growth = 2.0;    ///< each next ring reaches this many times as far
+  double part_half_width_rad = 0.8;  ///< the heading circle's parts (each split further to the budget below)
+  int max_candidates_per_scan = 12000;  ///< top-level candidates one scan's piece scores at most
+  /// Matchable scans that must confirm a map-wide hit beyond the recovery's widest window
+  /// about the prediction (the localizer's probation; a re-acquisition within it needs
+  /// fusion's confirm_scans): over the whole map, places that look alike (a corridor's
+  /// repeated doors) are many more than near the prediction.
+  int confirm_scans = 10;
+};
+
+/// The map frames' positions thinned greedily (in frame order) so that every position is
+/// within spacing_m of a kept one on each axis and no two kept ones are closer than that
+/// on both axes.
+std::vector<Eigen::Vector2d> map_wide_centres(const Map& map, double spacing_m);
+
+struct MapWideStep {
+  HeadingSearchStep piece;  ///< the heading search's step at the current centre
+  int centre = -1;          ///< index into centres() (-1: no centre, an empty map)
+  int ring = 0;
+};
+
+class MapWideSearch {
+ public:
+  MapWideSearch(const MapWideConfig& config, const RecoveryConfig& recovery, std::vector<Eigen::Vector2d> centres);
+  bool enabled() const { return config_.after_widest_rounds > 0 && !centres_.empty(); }
+  /// Back to the first ring; no centre in progress.
+  void reset();
+  /// One piece of the search for the scan whose prediction is `predicted` (the heading
+  /// search moves its hypotheses by the predicted motion since each centre began).
+  MapWideStep step(const MapMatcher& matcher, const MapCloud& cloud, SearchGrid* grid, const ScanPoints& scan,
+                   const Pose2& predicted);
+  const std::vector<Eigen::Vector2d>& centres() const { return centres_; }
+
+ private:
+  void begin_ring(const Eigen::Vector2d& from);
+  void begin_centre(const Pose2& predicted);
+
+  MapWideConfig config_;
+  HeadingSearch search_;
+  std::vector<Eigen::Vector2d> centres_;
+  double farthest_ring_m_ = 0.0;
+  std::vector<std::size_t> queue_;  ///< the current ring's centres, nearest first
+  std::size_t at_ = 0;              ///< the queue's centre being swept
+  bool in_centre_ = false;
+  int ring_ = 0;
+  bool last_ring_ = false;  ///< the current ring holds the farthest centre
+};
+
+}  // namespace umbra::localization

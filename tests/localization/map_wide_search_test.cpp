@@ -1,0 +1,179 @@
+// The map-wide search of a lost localizer (localization/map_wide_search.hpp): the
+// centres' thinning against a brute-force check, and a start far beyond the recovery's
+// window in the loop world, found only by the map-wide search and confirmed on
+// probation before the status says matched.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "localization/initialization.hpp"
+#include "localization/localizer.hpp"
+#include "localization/map_wide_search.hpp"
+#include "loc_fixture.hpp"
+
+namespace umbra::localization {
+namespace {
+
+using loctest::SimDrive;
+
+Map frames_at(const std::vector<Eigen::Vector2d>& positions) {
+  Map m;
+  for (std::size_t k = 0; k < positions.size(); ++k) {
+    MapFrame f;
+    f.id = static_cast<std::uint32_t>(k);
+    f.pose = Pose2(positions[k].x(), positions[k].y(), 0.0);
+    m.frames.push_back(f);
+  }
+  return m;
+}
+
+TEST(MapWideCentres, EveryFrameIsWithinTheSpacingOfACentreAndNoTwoCentresAreCloser) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-40.0, 40.0);
+  std::vector<Eigen::Vector2d> positions;
+  // A path along x every 0.5 m (its centres every 4 m), then scattered frames.
+  for (int k = 0; k <= 80; ++k) positions.emplace_back(0.5 * k, 0.0);
+  for (int k = 0; k < 300; ++k) positions.emplace_back(u(rng), u(rng));
+  const double s = 4.0;
+  const std::vector<Eigen::Vector2d> c = map_wide_centres(frames_at(positions), s);
+  // The path's first centres, exactly: frame order, the first one beyond 4 m each time.
+  ASSERT_GE(c.size(), 11u);
+  for (int k = 0; k <= 10; ++k) EXPECT_LT((c[k] - Eigen::Vector2d(4.0 * k, 0.0)).norm(), 1e-12) << k;
+  for (const Eigen::Vector2d& p : positions) {  // brute force: covered
+    double nearest = 1e9;
+    for (const Eigen::Vector2d& q : c) nearest = std::min(nearest, (p - q).cwiseAbs().maxCoeff());
+    EXPECT_LE(nearest, s);
+  }
+  for (std::size_t i = 0; i < c.size(); ++i)  // ... and thinned
+    for (std::size_t j = i + 1; j < c.size(); ++j) EXPECT_GE((c[i] - c[j]).cwiseAbs().maxCoeff(), s) << i << " " << j;
+  EXPECT_LT(c.size(), positions.size() / 2);
+  EXPECT_TRUE(map_wide_centres(Map{}, s).empty());
+}
+
+// A loop without symmetry. (The fixture's loop world is close to symmetric under a half
+// turn about its centre: its blocks, notches and pillars map to within a metre or two of
+// each other, and a start far off locks onto that turned solution as readily as onto the
+// right one, with either search.) The path of loop_corners(0.6) runs around an L-shaped
+// block; the outer walls have two bays; boxes of 1-3 m (parked cars, crates) stand at
+// seeded random places along the outer walls.
+testing::World asymmetric_loop() {
+  testing::World w;
+  w.add_polygon({{-6, -6}, {8, -6}, {8, -10}, {14, -10}, {14, -6}, {46, -6}, {46, 2}, {50, 2}, {50, 6}, {46, 6},
+                 {46, 26}, {-6, 26}});
+  w.add_polygon({{6, 6}, {34, 6}, {34, 15}, {22, 15}, {22, 10}, {6, 10}});
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> along(0.0, 1.0), size(1.0, 3.0);
+  // Each box against one of the outer walls (south, east, north, west), clear of the path.
+  for (int k = 0; k < 24; ++k) {
+    const int wall = k % 4;
+    const double t = along(rng), a = size(rng), b = size(rng) * 0.6;
+    double x0, y0;
+    if (wall == 0) x0 = -5.0 + 48.0 * t, y0 = -5.8;
+    else if (wall == 1) x0 = 45.8 - b, y0 = -5.0 + 28.0 * t;
+    else if (wall == 2) x0 = -5.0 + 48.0 * t, y0 = 25.8 - b;
+    else x0 = -5.8, y0 = -5.0 + 28.0 * t;
+    const bool along_x = wall % 2 == 0;
+    w.add_box(x0, y0, x0 + (along_x ? a : b), y0 + (along_x ? b : a));
+  }
+  return w;
+}
+
+class MapWideWorld : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    world_ = new testing::World(asymmetric_loop());
+    map_ = new Map(loctest::make_map(*world_, loctest::polyline_path(loctest::loop_corners(), 1.0)));
+  }
+  static void TearDownTestSuite() {
+    delete map_;
+    delete world_;
+  }
+  struct Run {
+    int first_matched = -1;
+    double max_error_after_first_match = 0.0;
+    int matched = 0;
+    int first_matched_within_30cm = -1;  ///< the first scan matched at the right place
+    LocalizerStats stats;
+  };
+  // Two laps from a start `offset` away from the truth, with a tight start covariance:
+  // the localizer believes its wrong start.
+  static Run run(const Eigen::Vector2d& offset, const LocalizerConfig& config) {
+    const SimDrive d = loctest::make_drive(*world_, loctest::polyline_path(loctest::loop_corners(0.6, 2), 0.6), 21);
+    const Pose2 start(d.truth[0].x + offset.x(), d.truth[0].y + offset.y(), d.truth[0].heading);
+    Localizer loc(*map_, config);
+    loc.initialize(start, loctest::start_covariance(0.1, 0.02), d.odometry[0]);
+    Run out;
+    for (std::size_t k = 0; k < d.scans.size(); ++k) {
+      const ScanResult r = loc.process(d.scans[k], d.odometry[k]);
+      const double e = translation_distance(r.pose, d.truth[k]);
+      if (r.status == LocalizationStatus::kMatched) {
+        ++out.matched;
+        if (e < 0.3 && out.first_matched_within_30cm < 0) out.first_matched_within_30cm = static_cast<int>(k);
+        if (out.first_matched < 0) out.first_matched = static_cast<int>(k);
+      }
+      if (out.first_matched >= 0) out.max_error_after_first_match = std::max(out.max_error_after_first_match, e);
+    }
+    out.stats = loc.stats();
+    return out;
+  }
+  static testing::World* world_;
+  static Map* map_;
+};
+testing::World* MapWideWorld::world_ = nullptr;
+Map* MapWideWorld::map_ = nullptr;
+
+TEST_F(MapWideWorld, AStartFarBeyondTheRecoveryWindowIsFoundByTheMapWideSearch) {
+  // 30 m east, and 27 m west-north-west: the dead-reckoned prediction stays that far from
+  // the truth, beyond the recovery's +-8 m (16 m with the lever arm) about it.
+  for (const Eigen::Vector2d& offset : {Eigen::Vector2d(30.0, 0.0), Eigen::Vector2d(-20.0, 18.0)}) {
+    const Run r = run(offset, LocalizerConfig{});
+    std::printf("start off by %.0f, %.0f m: first matched scan %d, %d of 400 matched, %llu map-wide pieces\n", offset.x(),
+                offset.y(), r.first_matched, r.matched, static_cast<unsigned long long>(r.stats.map_wide_searches));
+    ASSERT_GE(r.first_matched, 0) << offset.transpose();
+    EXPECT_LE(r.first_matched, 150) << offset.transpose();
+    EXPECT_GE(r.stats.map_wide_recoveries, 1u) << offset.transpose();
+    EXPECT_LT(r.max_error_after_first_match, 0.3) << offset.transpose();
+    EXPECT_GT(r.matched, 400 - r.first_matched - 20) << offset.transpose();
+    // Without it (after_widest_rounds 0) no scan is matched at the right place within
+    // those 150 scans (a wrong one may be: from the first start, the recovery about the
+    // prediction found a place 39 m from the truth, and it passed its probation; the
+    // right one only on the second lap): the test can fail.
+    LocalizerConfig off;
+    off.map_wide.after_widest_rounds = 0;
+    const Run without = run(offset, off);
+    EXPECT_TRUE(without.first_matched_within_30cm < 0 || without.first_matched_within_30cm > 150)
+        << offset.transpose() << " " << without.first_matched_within_30cm;
+    EXPECT_EQ(without.stats.map_wide_searches, 0u);
+  }
+}
+
+TEST_F(MapWideWorld, AFarMapWideHitIsConfirmedOnItsLongerProbation) {
+  // A map-wide hit beyond the recovery's window about the prediction must be confirmed
+  // by map_wide.confirm_scans scans (here 8), not fusion.confirm_scans (3), before the
+  // status says matched.
+  LocalizerConfig c;
+  c.map_wide.confirm_scans = 8;
+  const SimDrive d = loctest::make_drive(*world_, loctest::polyline_path(loctest::loop_corners(0.6, 2), 0.6), 22);
+  Localizer loc(*map_, c);
+  const Pose2 start(d.truth[0].x + 30.0, d.truth[0].y, d.truth[0].heading);
+  loc.initialize(start, loctest::start_covariance(0.1, 0.02), d.odometry[0]);
+  std::vector<ScanResult> results;
+  for (std::size_t k = 0; k < d.scans.size(); ++k) results.push_back(loc.process(d.scans[k], d.odometry[k]));
+  int far_hits = 0;
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    const ScanResult& r = results[k];
+    if (!(r.recovered && r.map_wide)) continue;
+    if (translation_distance(r.map_match_pose, r.predicted) <= c.recovery.max_translation_m) continue;
+    ++far_hits;
+    for (std::size_t j = k; j < std::min(results.size(), k + c.map_wide.confirm_scans); ++j)
+      EXPECT_NE(results[j].status, LocalizationStatus::kMatched) << "hit at scan " << k << ", scan " << j;
+  }
+  EXPECT_GE(far_hits, 1);
+  EXPECT_GE(loc.stats().map_wide_recoveries, 1u);
+}
+
+}  // namespace
+}  // namespace umbra::localization
