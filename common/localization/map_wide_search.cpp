@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <unordered_map>
 #include <utility>
 
@@ -67,28 +68,35 @@ void MapWideSearch::reset() {
   ring_ = 0;
 }
 
+bool MapWideSearch::queue_between(const Eigen::Vector2d& from, double inner_m, double outer_m) {
+  std::vector<std::pair<double, std::size_t>> in;
+  for (std::size_t k = 0; k < centres_.size(); ++k) {
+    const double d = (centres_[k] - from).norm();
+    if (d > inner_m && d <= outer_m) in.emplace_back(d, k);
+  }
+  if (in.empty()) return false;
+  std::sort(in.begin(), in.end());
+  queue_.clear();
+  for (const auto& [d, k] : in) queue_.push_back(k);
+  at_ = 0;
+  return true;
+}
+
 void MapWideSearch::begin_ring(const Eigen::Vector2d& from) {
   double farthest = 0.0;
   for (const Eigen::Vector2d& c : centres_) farthest = std::max(farthest, (c - from).norm());
   const double growth = std::max(1.0 + 1e-9, config_.ring_growth);
   for (int guard = 0; guard < 256; ++guard) {
     const double outer = config_.first_ring_m * std::pow(growth, ring_);
-    const double inner = ring_ == 0 ? -1.0 : outer / growth;
-    std::vector<std::pair<double, std::size_t>> in;
-    for (std::size_t k = 0; k < centres_.size(); ++k) {
-      const double d = (centres_[k] - from).norm();
-      if (d > inner && d <= outer) in.emplace_back(d, k);
-    }
     last_ring_ = outer >= farthest;
-    if (!in.empty()) {
-      std::sort(in.begin(), in.end());
-      queue_.clear();
-      for (const auto& [d, k] : in) queue_.push_back(k);
-      at_ = 0;
-      return;
-    }
+    if (queue_between(from, ring_ == 0 ? -1.0 : outer / growth, outer)) return;
     ring_ = last_ring_ ? 0 : ring_ + 1;  // an empty ring: the next one
   }
+  // Rings too thin to reach the centres in that many steps (a tiny first ring and
+  // growth): every centre, nearest first, as one ring.
+  queue_between(from, -1.0, std::numeric_limits<double>::infinity());
+  ring_ = 0;
+  last_ring_ = true;
 }
 
 void MapWideSearch::begin_centre(const Pose2& predicted) {

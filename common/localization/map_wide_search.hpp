@@ -71,6 +71,9 @@ class MapWideSearch {
   const std::vector<Eigen::Vector2d>& centres() const { return centres_; }
 
  private:
+  /// The centres between inner_m and outer_m of `from`, nearest first, as the queue
+  /// (false, the queue kept, when there are none).
+  bool queue_between(const Eigen::Vector2d& from, double inner_m, double outer_m);
   void begin_ring(const Eigen::Vector2d& from);
   void begin_centre(const Pose2& predicted);
 

@@ -150,6 +150,18 @@ TEST_F(MapWideWorld, AStartFarBeyondTheRecoveryWindowIsFoundByTheMapWideSearch) 
   }
 }
 
+TEST_F(MapWideWorld, RingsTooThinToReachTheMapStillSearchEveryCentre) {
+  // A first ring of 0.1 m growing by 1 % reaches 1.4 m in 256 rings: the centres beyond
+  // are searched as one ring, nearest first.
+  LocalizerConfig c;
+  c.map_wide.first_ring_m = 0.1;
+  c.map_wide.ring_growth = 1.01;
+  const Run r = run({30.0, 0.0}, c);
+  EXPECT_GT(r.stats.map_wide_searches, 0u);
+  EXPECT_GE(r.stats.map_wide_recoveries, 1u);
+  EXPECT_GE(r.first_matched_within_30cm, 0);
+}
+
 TEST_F(MapWideWorld, AFarMapWideHitIsConfirmedOnItsLongerProbation) {
   // A map-wide hit beyond the recovery's window about the prediction must be confirmed
   // by map_wide.confirm_scans scans (here 8), not fusion.confirm_scans (3), before the
