@@ -22,10 +22,10 @@
 // while matching across it goes on; the search could not do better there.
 // Two modes: tracking (the above) and searching. The localizer searches from its start
 // until the first verified match, and whenever lost: each scan runs one step of the
-// widening correlative search about the dead-reckoned prediction (recovery.hpp), once
-// its widest window has failed by turns with rings of a search over the whole map
-// (map_wide_search.hpp), instead of tracking ICP (after a first verified match, a lost filter first tries tracking ICP,
-// and fuses its match if the position sigma across the directions the match constrains
+// widening correlative search about the dead-reckoned prediction (recovery.hpp) instead
+// of tracking ICP; once its widest window has failed, every other searching scan goes to
+// a search over the whole map (map_wide_search.hpp) instead. (After a first verified
+// match, a lost filter first tries tracking ICP, and fuses its match if the position sigma across the directions the match constrains
 // is within lost_sigma_m: coasting through an unmapped or featureless stretch ends as
 // soon as a match passes the gate). A verified hit that the prediction's uncertainty explains (inside the gate) is
 // fused as any match. A hit beyond it (a jump: kidnapped, or lost for
