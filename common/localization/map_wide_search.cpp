@@ -7,27 +7,27 @@
 #include <unordered_map>
 #include <utility>
 
+#include "core/grid_cell.hpp"
+
 namespace umbra::localization {
 
 std::vector<Eigen::Vector2d> map_wide_centres(const Map& map, double spacing_m) {
   std::vector<Eigen::Vector2d> kept;
   const double s = std::max(1e-3, spacing_m);
-  std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
-  const auto key = [](std::int64_t i, std::int64_t j) { return i * 73856093LL ^ j * 19349663LL; };
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells;
   for (const MapFrame& f : map.frames) {
     const Eigen::Vector2d p = f.pose.translation();
     if (!p.allFinite()) continue;
-    const auto i = static_cast<std::int64_t>(std::floor(p.x() / s));
-    const auto j = static_cast<std::int64_t>(std::floor(p.y() / s));
+    const std::int64_t i = cell_index(p.x(), s), j = cell_index(p.y(), s);
     bool near = false;
     for (std::int64_t di = -1; di <= 1 && !near; ++di)
       for (std::int64_t dj = -1; dj <= 1 && !near; ++dj) {
-        const auto it = cells.find(key(i + di, j + dj));
+        const auto it = cells.find(cell_key(i + di, j + dj));
         if (it == cells.end()) continue;
         for (std::size_t c : it->second) near = near || (kept[c] - p).cwiseAbs().maxCoeff() < s;
       }
     if (near) continue;
-    cells[key(i, j)].push_back(kept.size());
+    cells[cell_key(i, j)].push_back(kept.size());
     kept.push_back(p);
   }
   return kept;

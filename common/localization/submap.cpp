@@ -5,25 +5,9 @@
 #include <cstdint>
 #include <unordered_set>
 
+#include "core/grid_cell.hpp"
+
 namespace umbra::localization {
-namespace {
-
-// A cell index as an integer; bounded first so that no value (a map's coordinates are
-// checked on load, an in-memory one need not be) overflows the conversion, NaN to 0.
-std::int64_t cell_index(double v, double cell_m) {
-  const double c = std::floor(v / cell_m);
-  return std::isfinite(c) ? static_cast<std::int64_t>(std::clamp(c, -1e15, 1e15)) : 0;
-}
-
-std::uint64_t cell_key(const Eigen::Vector2d& p, double cell_m) {
-  const std::int64_t ix = cell_index(p.x(), cell_m);
-  const std::int64_t iy = cell_index(p.y(), cell_m);
-  // Two's-complement wrap of each index into 32 bits (no shift of a negative value).
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix)) << 32) |
-         static_cast<std::uint64_t>(static_cast<std::uint32_t>(iy));
-}
-
-}  // namespace
 
 ScanPoints submap_scan(const Map& map, std::size_t index, const SubmapConfig& c) {
   const MapFrame& frame = map.frames[index];
