@@ -5,7 +5,6 @@
 #include "app/options.hpp"
 #include "commands.hpp"
 #include "geo/local_frame.hpp"
-#include "io/error.hpp"
 #include "io/map_file.hpp"
 #include "io/pose_file.hpp"
 
@@ -16,11 +15,8 @@ namespace {
 // The K-th pose of a ground truth (metres east/north of its origin file) in the map's frame.
 Eigen::Vector2d truth_in_map(const std::string& gt_path, const std::string& origin, const std::string& index,
                              const Map& map) {
-  const Trajectory t = io::read_tum(gt_path);
-  const int k = app::parse_int("index", index);
-  if (k < 0 || static_cast<std::size_t>(k) >= t.size()) throw ParseError(gt_path, 0, "", "has no pose " + index);
   const geo::LocalFrame truth(io::read_origin(origin));
-  const GeodeticPoint g = truth.to_geodetic(t[static_cast<std::size_t>(k)].pose.translation());
+  const GeodeticPoint g = truth.to_geodetic(truth_pose(gt_path, index).translation());
   return geo::LocalFrame(map.origin).to_enu({g.latitude_deg, g.longitude_deg, map.origin.altitude_m}).head<2>();
 }
 

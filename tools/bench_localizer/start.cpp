@@ -9,6 +9,14 @@
 
 namespace umbra::bench_localizer {
 
+Pose2 truth_pose(const std::string& gt_path, const std::string& index) {
+  const int k = app::parse_int("index", index);
+  const Trajectory t = io::read_tum(gt_path);
+  if (k < 0 || static_cast<std::size_t>(k) >= t.size())
+    throw ParseError(gt_path, 0, "", "has no pose " + std::to_string(k));
+  return t[static_cast<std::size_t>(k)].pose;
+}
+
 int start_main(int argc, char** argv) {
   std::string gt, origin, offset = "0,0,0", index = "0";
   app::Options o("bench_localizer start", "GT.tum ORIGIN [--offset DX,DY,DH_DEG] [--index K]",
@@ -21,11 +29,7 @@ int start_main(int argc, char** argv) {
   o.value("index", "K", "which ground-truth pose (default 0, the first)", &index);
   if (!o.parse(argc, argv)) return 0;
   const std::vector<double> d = app::parse_number_list("offset", offset, 3);
-  const int k = app::parse_int("index", index);
-  const Trajectory t = io::read_tum(gt);
-  if (k < 0 || static_cast<std::size_t>(k) >= t.size())
-    throw ParseError(gt, 0, "", "has no pose " + std::to_string(k));
-  const Pose2& p = t[static_cast<std::size_t>(k)].pose;
+  const Pose2 p = truth_pose(gt, index);
   const geo::LocalFrame frame(io::read_origin(origin));
   const GeodeticPoint g = frame.to_geodetic(Eigen::Vector2d(p.x + d[0], p.y + d[1]));
   std::printf("%.9f,%.9f,%.6f\n", g.latitude_deg, g.longitude_deg, rad_to_deg(wrap_angle(p.heading + deg_to_rad(d[2]))));
