@@ -1,7 +1,7 @@
 // The map-wide search of a lost localizer (localization/map_wide_search.hpp): the
-// centres' thinning against a brute-force check, and a start far beyond the recovery's
-// window in the loop world, found only by the map-wide search and confirmed on
-// probation before the status says matched.
+// centres' thinning against a brute-force check, and starts far beyond the recovery's
+// window in a loop world without symmetry, found only by the map-wide search and
+// confirmed on probation before the status says matched.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +9,6 @@
 #include <random>
 #include <vector>
 
-#include "localization/initialization.hpp"
 #include "localization/localizer.hpp"
 #include "localization/map_wide_search.hpp"
 #include "loc_fixture.hpp"
