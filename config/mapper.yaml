@@ -3,12 +3,14 @@
 # out-of-range values are rejected. Override with --config FILE or --set key=value.
 
 mounting:
-  # laser position ahead of the robot origin (log PARAM lines win) [m] ([-20.0, 20.0])
+  # laser position ahead of the robot origin (a log's own mounting wins unless source is config) [m] ([-20.0, 20.0])
   laser_x_m: 0.0
   # laser position left of the robot origin [m] ([-20.0, 20.0])
   laser_y_m: 0.0
   # laser yaw relative to the robot [rad] ([-3.15, 3.15])
   laser_heading_rad: 0.0
+  # log: the log's mounting (CARMEN PARAM lines, a bag's /tf_static) when it has one, else these values; config: these values, whatever the log says (log | config)
+  source: log
 
 laser:
   # returns closer than this are the vehicle itself or noise [m] ([0.0, 10.0])

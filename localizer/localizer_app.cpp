@@ -111,7 +111,12 @@ class Replay {
     const auto t0 = Clock::now();
     pipeline::DriveEvent event;
     while (stream.next(&event)) {
-      if (!mounting_from_log && reader.has_mounting()) loc_.set_mounting(reader.mounting()), mounting_from_log = true;
+      if (!mounting_from_log && reader.has_mounting()) {
+        loc_.set_mounting(c_.mounting.with_log(reader.mounting()));
+        mounting_from_log = true;
+        const std::string note = c_.mounting.log_note(reader.mounting());
+        if (!note.empty()) std::fprintf(stderr, "localizer: note: %s\n", note.c_str());
+      }
       if (auto* s = std::get_if<pipeline::SyncedScan>(&event)) scan(*s);
       else fix(std::get<pipeline::SyncedFix>(event));
     }

@@ -48,8 +48,10 @@ bool DriveReader::next_frame(mapping::KeyFrame* out) {
   pipeline::DriveEvent event;
   while (!finished_ && stream_->next(&event)) {
     if (!drive_.mounting_from_log && log_->has_mounting()) {
-      drive_.mounting = log_->mounting();
+      drive_.mounting = config_.mounting.with_log(log_->mounting());
       drive_.mounting_from_log = true;
+      const std::string note = config_.mounting.log_note(log_->mounting());
+      if (!note.empty()) std::fprintf(stderr, "mapper: note: %s: %s\n", path_.c_str(), note.c_str());
     }
     double t = 0.0;
     if (auto* s = std::get_if<pipeline::SyncedScan>(&event)) {

@@ -12,7 +12,7 @@ umbra_add_test_suite(mapio DEPS umbra_io umbra::pcl_io umbra::yaml PROGRAMS umbr
 umbra_add_test_suite(filter DEPS umbra_filter)
 umbra_add_test_suite(localization DEPS umbra_localization umbra_scan umbra_io PROGRAMS localizer mapper)
 umbra_add_test_suite(mapping DEPS umbra_mapping umbra_scan)
-umbra_add_test_suite(mapper DEPS umbra_mapper_app umbra_io umbra_geo PROGRAMS mapper umbra-map)
+umbra_add_test_suite(mapper DEPS umbra_mapper_app umbra_io umbra_geo PROGRAMS mapper localizer umbra-map)
 umbra_add_test_suite(faults DEPS umbra_io umbra_sim umbra_geo LABELS faults PROGRAMS mapper localizer simulate umbra-map evaluate)
 umbra_add_test_suite(realdata DEPS umbra_io LABELS realdata PROGRAMS mapper localizer evaluate)
 umbra_add_test_suite(interop DEPS umbra_io umbra_geo PROGRAMS mapper umbra-map evaluate)

@@ -1,6 +1,9 @@
+#include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "config/bindings.hpp"
+#include "core/angles.hpp"
 #include "io/error.hpp"
 
 namespace umbra::config {
@@ -78,9 +81,28 @@ void bind(ParamSet& p, const std::string& prefix, scan::PreprocessConfig& c) {
 
 void bind(ParamSet& p, const std::string& prefix, MountingConfig& c) {
   const std::string k = prefix.empty() ? "" : prefix + ".";
-  p.add(k + "laser_x_m", &c.laser_x_m, {-20.0, 20.0}, "m", "laser position ahead of the robot origin (log PARAM lines win)");
+  p.add(k + "laser_x_m", &c.laser_x_m, {-20.0, 20.0}, "m",
+        "laser position ahead of the robot origin (a log's own mounting wins unless source is config)");
   p.add(k + "laser_y_m", &c.laser_y_m, {-20.0, 20.0}, "m", "laser position left of the robot origin");
   p.add(k + "laser_heading_rad", &c.laser_heading_rad, {-3.15, 3.15}, "rad", "laser yaw relative to the robot");
+  p.add(k + "source", &c.source, {"log", "config"},
+        "log: the log's mounting (CARMEN PARAM lines, a bag's /tf_static) when it has one, else these values; "
+        "config: these values, whatever the log says");
+}
+
+std::string MountingConfig::log_note(const SensorMounting& from_log) const {
+  const Pose2 a = from_log.laser_in_robot, b = mounting().laser_in_robot;
+  if (std::abs(a.x - b.x) < 1e-9 && std::abs(a.y - b.y) < 1e-9 && std::abs(wrap_angle(a.heading - b.heading)) < 1e-12)
+    return {};
+  char buf[320];
+  const bool log = source != "config";
+  std::snprintf(buf, sizeof(buf),
+                "the log places the laser at x %.4g m, y %.4g m, yaw %.6g rad, the configuration at x %.4g m, "
+                "y %.4g m, yaw %.6g rad: %s",
+                a.x, a.y, a.heading, b.x, b.y, b.heading,
+                log ? "the log's is used (--set mounting.source=config uses the configuration's)"
+                    : "the configuration's is used (mounting.source=config)");
+  return buf;
 }
 
 }  // namespace umbra::config

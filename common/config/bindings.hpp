@@ -29,12 +29,20 @@ void bind(ParamSet& p, const std::string& prefix, optimization::OptimizerConfig&
 /// The mapping pipeline (sequential, loops, dense, scales) without its nested modules.
 void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig& c);
 
-/// Laser mounting used when the log has no PARAM lines (x forward, y left, rad).
+/// Laser mounting (x forward, y left, rad). A log that says where its laser sits (CARMEN
+/// PARAM lines, a bag's /tf_static) wins unless `source` is "config": then these values
+/// hold for every log, a correction of a log that declares its mounting wrongly.
 struct MountingConfig {
   double laser_x_m = 0.0;
   double laser_y_m = 0.0;
   double laser_heading_rad = 0.0;
+  std::string source = "log";  ///< "log": the log's mounting when it has one; "config": always these values
   SensorMounting mounting() const { return {Pose2(laser_x_m, laser_y_m, laser_heading_rad)}; }
+  /// The mounting once the log has declared `from_log`.
+  SensorMounting with_log(const SensorMounting& from_log) const { return source == "config" ? mounting() : from_log; }
+  /// What the user should hear when the log's mounting and these values differ: which of
+  /// the two is used, and how to choose the other; empty when they agree.
+  std::string log_note(const SensorMounting& from_log) const;
 };
 void bind(ParamSet& p, const std::string& prefix, MountingConfig& c);
 
