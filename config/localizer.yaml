@@ -230,6 +230,8 @@ recovery:
     max_source_points: 200
     # mean likelihood below this: no match ([0.0, 1.0])
     min_score: 0.6
+    # the branch and bound stops after this many candidate scores, with the best found by then (0: never) [candidates] ([0.0, 1e+09])
+    max_evaluations: 0
   # the map's points are thinned to one per cell for the search [m] ([0.01, 10.0])
   cloud_cell_m: 0.1
   # fewer map points around the prediction: no search on this scan [points] ([1.0, 1e+06])
@@ -280,13 +282,15 @@ map_wide:
     # likelihood field blur [m] ([0.001, 10.0])
     sigma_m: 0.2
     # branch-and-bound pyramid levels [count] ([1.0, 12.0])
-    levels: 5
+    levels: 6
     # source points farther than this are left out [m] ([0.1, 1000.0])
     max_source_range_m: 20.0
     # the source is thinned to at most this many [points] ([1.0, 1e+05])
     max_source_points: 200
     # mean likelihood below this: no match ([0.0, 1.0])
     min_score: 0.6
+    # the branch and bound stops after this many candidate scores, with the best found by then (0: never) [candidates] ([0.0, 1e+09])
+    max_evaluations: 250000
   # failed widest rounds of the recovery about the prediction before the search over the whole map begins (0: never) [rounds] ([0.0, 1000.0])
   after_widest_rounds: 1
   # share of the searching scans the map-wide search takes once due (the rest: the recovery about the prediction) ([0.0, 1.0])
@@ -299,8 +303,8 @@ map_wide:
   first_ring_m: 16.0
   # each next ring reaches this many times as far ([1.01, 100.0])
   ring_growth: 2.0
-  # the heading circle of a centre is searched in parts of at most this half-width [rad] ([0.01, 3.2])
-  part_half_width_rad: 0.8
+  # the heading circle of a centre is searched in parts of at most this half-width (above pi: one part), each part's best hit verified [rad] ([0.01, 3.2])
+  part_half_width_rad: 3.2
   # one scan's piece scores at most about this many top-level candidates (a part that needs more is sliced) [candidates] ([1.0, 1e+08])
   max_candidates_per_scan: 12000
   # matchable scans that must confirm a map-wide hit beyond recovery.max_translation_m of the prediction (fusion.confirm_scans for others) [scans] ([1.0, 10000.0])
@@ -322,6 +326,8 @@ tracking_search:
     max_source_points: 150
     # mean likelihood below this: no match ([0.0, 1.0])
     min_score: 0.45
+    # the branch and bound stops after this many candidate scores, with the best found by then (0: never) [candidates] ([0.0, 1e+09])
+    max_evaluations: 0
   # search window: this many of the prediction's 1-sigmas, +- [sigma] ([0.0, 100.0])
   window_sigmas: 3.0
   # ... at least this, +- [m] ([0.0, 100.0])

@@ -262,6 +262,8 @@ network:
       max_source_points: 200
       # mean likelihood below this: no match ([0.0, 1.0])
       min_score: 0.45
+      # the branch and bound stops after this many candidate scores, with the best found by then (0: never) [candidates] ([0.0, 1e+09])
+      max_evaluations: 0
     # closures correcting the estimate by more than this wait for agreeing closures of other frames [m] ([0.0, 1000.0])
     group_above_correction_m: 0.5
     # agreeing closures needed [closures] ([1.0, 100.0])

@@ -59,6 +59,8 @@ void bind(ParamSet& p, const std::string& prefix, registration::CorrelativeConfi
   p.add(k + "max_source_range_m", &c.max_source_range_m, {0.1, 1000.0}, "m", "source points farther than this are left out");
   p.add(k + "max_source_points", &c.max_source_points, {1, 100000}, "points", "the source is thinned to at most this many");
   p.add(k + "min_score", &c.min_score, {0.0, 1.0}, "", "mean likelihood below this: no match");
+  p.add(k + "max_evaluations", &c.max_evaluations, {0, 1e9}, "candidates",
+        "the branch and bound stops after this many candidate scores, with the best found by then (0: never)");
 }
 
 void bind(ParamSet& p, const std::string& prefix, filter::MotionNoiseConfig& c) {

@@ -129,7 +129,7 @@ void bind(ParamSet& p, const std::string& prefix, localization::MapWideConfig& c
   p.add(k + "first_ring_m", &c.first_ring_m, {0.1, 1e6}, "m", "the first ring: centres within this of the prediction");
   p.add(k + "ring_growth", &c.ring_growth, {1.01, 100.0}, "", "each next ring reaches this many times as far");
   p.add(k + "part_half_width_rad", &c.part_half_width_rad, {0.01, 3.2}, "rad",
-        "the heading circle of a centre is searched in parts of at most this half-width");
+        "the heading circle of a centre is searched in parts of at most this half-width (above pi: one part), each part's best hit verified");
   p.add(k + "max_candidates_per_scan", &c.max_candidates_per_scan, {1, 100000000}, "candidates",
         "one scan's piece scores at most about this many top-level candidates (a part that needs more is sliced)");
   p.add(k + "confirm_scans", &c.confirm_scans, {1, 10000}, "scans",

@@ -60,10 +60,20 @@ HeadingSearchStep HeadingSearch::step(const MapMatcher& matcher, const MapCloud&
   const bool searchable = static_cast<int>(grid->points()) >= recovery_.min_reference_points;
   if (build && searchable) return s;  // searched on the next scan
   s.part = next_;
-  if (++slice_ >= part_slices_) slice_ = 0, next_ = (next_ + 1) % parts_, ++parts_done_;
+  const bool last_slice = ++slice_ >= part_slices_;
+  if (last_slice) slice_ = 0, next_ = (next_ + 1) % parts_, ++parts_done_;
   if (!searchable) return s;
   s.searched = true;
   s.search = registration::correlative_match(grid->grid(), scan, centre, {s.window_m, half}, recovery_.correlative);
+  if (config_.best_of_part) {  // the part's best slice, verified after its last slice
+    if (s.search.found && (!part_best_.found || s.search.score > part_best_.score))
+      part_best_ = s.search, part_best_odometry_ = odometry, part_best_window_m_ = s.window_m;
+    s.found = part_best_.found;
+    if (!last_slice || !part_best_.found) return s;
+    hold(part_best_, part_best_odometry_, s.part, part_best_window_m_);
+    part_best_ = {};
+    return s;
+  }
   if (!s.search.found) return s;
   s.found = true;
   if (s.search.evaluated <= static_cast<long>(recovery_.verify_at_once_max_evaluations)) {  // a cheap search: verified at once
@@ -72,12 +82,17 @@ HeadingSearchStep HeadingSearch::step(const MapMatcher& matcher, const MapCloud&
     return s;
   }
   // The hit is refined and verified on the next scan (this one has done its search).
-  pending_ = true;
-  pending_search_ = s.search;
-  pending_odometry_ = odometry;
-  pending_part_ = s.part;
-  pending_window_m_ = s.window_m;
+  hold(s.search, odometry, s.part, s.window_m);
   return s;
+}
+
+void HeadingSearch::hold(const registration::CorrelativeResult& search, const Pose2& odometry, int part,
+                         double window_m) {
+  pending_ = true;
+  pending_search_ = search;
+  pending_odometry_ = odometry;
+  pending_part_ = part;
+  pending_window_m_ = window_m;
 }
 
 void HeadingSearch::prepare(const MapCloud& cloud, SearchGrid* grid) const {
@@ -91,21 +106,22 @@ double HeadingSearch::window_m(double lever_m, double half_rad) const {
                     config_.max_translation_m);
 }
 
-int HeadingSearch::slices(double lever_m) const {
+double HeadingSearch::top_candidates(double lever_m, double half_rad) const {
   // The search's rotation step (registration/correlative_matcher.cpp) at the source's
   // farthest reach, its top-level block of cells.
   const registration::CorrelativeConfig& c = recovery_.correlative;
   const double r = std::max(c.max_source_range_m, 2.0 * c.resolution_m);
   const double step = std::acos(std::clamp(1.0 - 0.5 * c.resolution_m * c.resolution_m / (r * r), -1.0, 1.0));
   const double block = static_cast<double>(1 << std::max(0, c.levels - 1));
+  const double cells = std::ceil(window_m(lever_m, half_rad) / c.resolution_m);
+  const double per_rotation = std::pow(std::floor(2.0 * cells / block) + 1.0, 2);
+  return (2.0 * std::ceil(half_rad / step) + 1.0) * per_rotation;
+}
+
+int HeadingSearch::slices(double lever_m) const {
   const double part_half = kPi / parts_;
   int n = 1;
-  for (; n < 64; ++n) {
-    const double half = part_half / n;
-    const double cells = std::ceil(window_m(lever_m, half) / c.resolution_m);
-    const double per_rotation = std::pow(std::floor(2.0 * cells / block) + 1.0, 2);
-    if ((2.0 * std::ceil(half / step) + 1.0) * per_rotation <= config_.max_candidates_per_scan) break;
-  }
+  while (n < 64 && top_candidates(lever_m, part_half / n) > config_.max_candidates_per_scan) ++n;
   return n;
 }
 

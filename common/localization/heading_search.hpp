@@ -39,6 +39,10 @@ struct HeadingSearchConfig {
   /// having driven on from the anchor) is searched in slices of the part on successive
   /// scans, each with its own, smaller, lever-arm window.
   int max_candidates_per_scan = 12000;
+  /// A part searched in slices gives its best slice's hit to the verification, after its
+  /// last slice (false: the first slice's hit above the minimum score, at once): the best
+  /// heading of the part, not the first that looks alike.
+  bool best_of_part = false;
   /// A hit must also have its ICP 1-sigmas within the recovery's max_sigma_*; off, it
   /// must only not be degenerate (open halls: one member's loose heading inflates the
   /// combination's covariance) and the probation and the fixes confirm it.
@@ -73,7 +77,7 @@ class HeadingSearch {
   /// (the start's work, before its first scan, so that scan searches).
   void prepare(const MapCloud& cloud, SearchGrid* grid) const;
   /// Back to the first heading part, no guess, no hit pending.
-  void restart() { next_ = 0, slice_ = 0, parts_done_ = 0, has_guess_ = false, pending_ = false; }
+  void restart() { next_ = 0, slice_ = 0, parts_done_ = 0, has_guess_ = false, pending_ = false, part_best_ = {}; }
   /// Every part of the circle searched since restart(), and no hit left to verify.
   bool swept() const { return parts_done_ >= parts_ && !pending_; }
   /// The heading part the next step searches.
@@ -100,7 +104,11 @@ class HeadingSearch {
 
  private:
   double window_m(double lever_m, double half_rad) const;  ///< translation half-width of a search
+  /// Top-level candidates of a search of half-width half_rad at this lever arm.
+  double top_candidates(double lever_m, double half_rad) const;
   int slices(double lever_m) const;  ///< slices of a part at this lever arm (max_candidates_per_scan)
+  /// The hit of a search to verify on the next scan.
+  void hold(const registration::CorrelativeResult& search, const Pose2& odometry, int part, double window_m);
 
   HeadingSearchConfig config_;
   RecoveryConfig recovery_;
@@ -119,6 +127,10 @@ class HeadingSearch {
   Pose2 pending_odometry_;
   int pending_part_ = -1;
   double pending_window_m_ = 0.0;
+  /// best_of_part: the best hit of the part's slices so far (found = false: none yet).
+  registration::CorrelativeResult part_best_;
+  Pose2 part_best_odometry_;
+  double part_best_window_m_ = 0.0;
 };
 
 }  // namespace umbra::localization

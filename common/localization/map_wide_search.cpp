@@ -45,6 +45,7 @@ HeadingSearchConfig centre_search(const MapWideConfig& c, const RecoveryConfig& 
   h.max_translation_m = 2.0 * c.window_m;
   h.grid_margin_m = recovery.grid_margin_m;
   h.max_candidates_per_scan = c.max_candidates_per_scan;
+  h.best_of_part = true;  // each centre's best heading, not the first that looks alike
   h.bounded_covariance = true;
   return h;
 }

@@ -9,10 +9,14 @@
 // (first_ring_m, each next ring ring_growth times as far), nearest first, the first ring
 // again after the one that holds the farthest centre. Each centre is searched over the
 // whole heading circle by the search of a start without heading (heading_search.hpp: a
-// ±window_m window about the centre, one part or slice of the circle per scan, so a
-// searching scan costs what one piece costs), on a coarser grid of its own. A hit is
-// verified with the recovery's tests and its covariance bound; one beyond the recovery's
-// window about the prediction is confirmed on a longer probation (confirm_scans).
+// ±window_m window about the centre, the circle as one part, in slices over scans when
+// its top level holds more candidates than one scan may score), on a coarser grid of its
+// own. The centre's best hit over the circle is verified, not the first slice's that
+// looks alike, and each piece's branch and bound stops after correlative.max_evaluations
+// scores (best first), so a searching scan costs at most about what one piece costs. A
+// hit is verified with the recovery's tests and its covariance bound; one beyond the
+// recovery's window about the prediction is confirmed on a longer probation
+// (confirm_scans).
 #include <Eigen/Core>
 #include <cstddef>
 #include <vector>
@@ -25,7 +29,9 @@ namespace umbra::localization {
 struct MapWideConfig {
   /// The search of each centre, coarser than the recovery's (0.10 m): a whole heading
   /// circle in a few pieces, the ICP refinement takes the hit the rest of the way.
-  registration::CorrelativeConfig correlative = {0.20, 0.20, 5, 20.0, 200, 0.6};
+  /// Its branch and bound stops after 250,000 candidate scores (about the costliest piece
+  /// of a quarter circle at 5 levels), with the best found by then.
+  registration::CorrelativeConfig correlative = {0.20, 0.20, 6, 20.0, 200, 0.6, 250000};
   /// Widest rounds of the recovery about the prediction, without a re-acquisition,
   /// before the map-wide search begins (0: no map-wide search).
   int after_widest_rounds = 1;
@@ -38,7 +44,9 @@ struct MapWideConfig {
   double window_m = 6.0;
   double first_ring_m = 16.0;  ///< the first ring: centres within this of the prediction
   double ring_growth = 2.0;    ///< each next ring reaches this many times as far
-  double part_half_width_rad = 0.8;  ///< the heading circle's parts (each split further to the budget below)
+  /// The heading circle's parts (each split further to the budget below; above pi: one
+  /// part). Each part's best hit is verified, after its last slice.
+  double part_half_width_rad = 3.2;
   int max_candidates_per_scan = 12000;  ///< top-level candidates one scan's piece scores at most
   /// Matchable scans that must confirm a map-wide hit beyond the recovery's widest window
   /// about the prediction (the localizer's probation; a re-acquisition within it needs

@@ -16,8 +16,11 @@ struct Candidate {
 
 class Search {
  public:
-  Search(const LikelihoodGrid& grid, const std::vector<std::vector<Eigen::Vector2i>>& cells, int window_cells)
-      : grid_(grid), cells_(cells), window_(window_cells) {}
+  Search(const LikelihoodGrid& grid, const std::vector<std::vector<Eigen::Vector2i>>& cells, int window_cells,
+         long max_evaluations)
+      : grid_(grid), cells_(cells), window_(window_cells), max_evaluations_(max_evaluations) {}
+
+  bool exhausted() const { return max_evaluations_ > 0 && evaluated >= max_evaluations_; }
 
   double score(int level, const Candidate& c) const {
     double s = 0.0;
@@ -33,6 +36,7 @@ class Search {
       if (c.score > best->score) *best = c;
       return;
     }
+    if (exhausted()) return;
     const int step = 1 << (level - 1);
     std::vector<Candidate> children;
     children.reserve(4);
@@ -54,6 +58,7 @@ class Search {
   const LikelihoodGrid& grid_;
   const std::vector<std::vector<Eigen::Vector2i>>& cells_;
   int window_;
+  long max_evaluations_;
 };
 
 std::vector<Eigen::Vector2d> thinned_source(const ScanPoints& source, const CorrelativeConfig& config) {
@@ -97,7 +102,7 @@ CorrelativeResult search_grid(const LikelihoodGrid& grid, const std::vector<Eige
   }
   result.rotations = static_cast<int>(cells.size());
   const int window_cells = static_cast<int>(std::ceil(window.translation_m / res));
-  Search search(grid, cells, window_cells);
+  Search search(grid, cells, window_cells, config.max_evaluations);
 
   // Top-level candidates over the whole window, best first.
   const int top = levels - 1;
@@ -115,6 +120,10 @@ CorrelativeResult search_grid(const LikelihoodGrid& grid, const std::vector<Eige
   Candidate best{0, 0, 0, config.min_score * n};
   for (const auto& c : roots) {
     if (c.score <= best.score) break;
+    if (search.exhausted()) {
+      result.complete = false;
+      break;
+    }
     search.branch(top, c, &best);
   }
   result.evaluated = search.evaluated;

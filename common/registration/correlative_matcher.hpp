@@ -20,6 +20,11 @@ struct CorrelativeConfig {
   double max_source_range_m = 40.0;  ///< farther source points are left out (they set the angular step)
   int max_source_points = 200;    ///< the source is thinned evenly to at most this many points
   double min_score = 0.45;        ///< mean likelihood below this: no match
+  /// The branch and bound stops after this many candidate scores (every level; the top
+  /// level is always scored in full) and returns the best found by then (0: never, the
+  /// exhaustive search). Best first, the most promising candidates are the ones
+  /// searched: a latency bound.
+  int max_evaluations = 0;
 };
 
 struct SearchWindow {
@@ -34,6 +39,7 @@ struct CorrelativeResult {
   double guess_score = 0.0;  ///< the same at the guess
   int rotations = 0;       ///< rotations searched
   long evaluated = 0;      ///< candidate scores computed (all levels)
+  bool complete = true;    ///< false: stopped at max_evaluations, the best found by then
 };
 
 CorrelativeResult correlative_match(const ScanPoints& reference, const ScanPoints& source, const Pose2& guess,

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 #include "localization/heading_search.hpp"
 #include "localization/localizer.hpp"
@@ -169,6 +171,49 @@ TEST_F(SpreadSearch, RecoveryProbesThePredictionFirst) {
   const RecoveryAttempt c = r.step(matcher, cloud, &grid, points(1), at);
   EXPECT_FALSE(c.built_grid);
   EXPECT_TRUE(c.searched);
+}
+
+// The map-wide search's way of searching a centre (map_wide_search.cpp): the whole circle
+// as one part, in slices over scans. This loop world is near-symmetric under a half turn,
+// so more than one slice finds a candidate above the minimum score: the part's best is
+// the one verified, after its last slice, and it is the true pose.
+TEST_F(SpreadSearch, BestOfPartVerifiesThePartsBestSliceAfterItsLast) {
+  const std::size_t kAt = 70;  // heading north: the slice of the south-facing, turned place comes first
+  const LocalizerConfig lc;
+  const MapMatcher matcher(*map_, lc.matcher);
+  const MapCloud cloud(*map_, lc.recovery.cloud_cell_m);
+  HeadingSearchConfig c = lc.heading_search;
+  c.part_half_width_rad = 3.2;  // one part
+  c.max_candidates_per_scan = 2000;  // ... in several slices
+  c.best_of_part = true;
+  RecoveryConfig rc = lc.recovery;
+  rc.correlative.min_score = 0.3;  // the half-turned place scores too
+  HeadingSearch hs(c, rc);
+  ASSERT_EQ(hs.parts(), 1);
+  SearchGrid grid;
+  hs.set_anchor(drive_->truth[kAt].translation(), 0.1, drive_->odometry[kAt]);
+  const Pose2 still = drive_->odometry[kAt];  // the robot stands: every slice sees scan 0
+  std::vector<registration::CorrelativeResult> slices;
+  HeadingSearchStep verified;
+  for (int k = 0; k < 40 && !verified.verified_hit; ++k) {
+    const HeadingSearchStep s = hs.step(matcher, cloud, &grid, points(kAt), still);
+    if (s.verified_hit) verified = s;
+    else if (s.searched) slices.push_back(s.search);
+  }
+  ASSERT_TRUE(verified.verified_hit);
+  ASSERT_GE(slices.size(), 3u);
+  int found = 0;
+  const registration::CorrelativeResult* best = nullptr;
+  for (const auto& r : slices)
+    if (r.found && (found++, !best || r.score > best->score)) best = &r;
+  ASSERT_NE(best, nullptr);
+  EXPECT_GE(found, 2) << "one slice alone looks like the place: the test cannot tell best from first";
+  EXPECT_NEAR(verified.search.score, best->score, 1e-12);
+  EXPECT_LT(translation_distance(verified.search.pose, best->pose), 1e-12);
+  ASSERT_TRUE(verified.recovered);
+  EXPECT_LT(translation_distance(verified.match.pose, drive_->truth[kAt]), 0.3);
+  EXPECT_LT(std::abs(angle_diff(verified.match.pose.heading, drive_->truth[kAt].heading)), 0.05);
+  EXPECT_TRUE(hs.swept());
 }
 
 }  // namespace

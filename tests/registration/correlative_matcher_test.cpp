@@ -67,6 +67,48 @@ TEST(CorrelativeMatcher, BranchAndBoundEqualsExhaustiveSearch) {
   EXPECT_LT(a.evaluated, b.evaluated / 5);  // and it prunes
 }
 
+TEST(CorrelativeMatcher, MaxEvaluationsStopsWithTheBestFoundByThen) {
+  const auto world = umbra::testing::room_world();
+  const Pose2 truth(1.0, 0.5, 0.2);
+  const ScanPoints ref = points_at(world, Pose2(), 0.01, 1);
+  const ScanPoints src = points_at(world, truth, 0.01, 2);
+  SearchWindow w;
+  w.translation_m = 1.5, w.rotation_rad = deg_to_rad(20.0);
+  CorrelativeConfig c;
+  c.resolution_m = 0.05;  // many cells per block, and a coarse top level:
+  c.levels = 7;           // most of the work below it
+  c.min_score = 0.3;      // more than the right place scores above it: work for the pruning
+  const Pose2 guess = truth * Pose2(-0.8, 0.6, deg_to_rad(8.0));
+  const CorrelativeResult full = correlative_match(ref, src, guess, w, c);
+  ASSERT_TRUE(full.found);
+  EXPECT_TRUE(full.complete);
+  ASSERT_LT(translation_distance(full.pose, truth), 0.15);
+  // The top level is always scored in full: a cap of one stops right after it, with
+  // nothing found.
+  c.max_evaluations = 1;
+  const CorrelativeResult top = correlative_match(ref, src, guess, w, c);
+  EXPECT_FALSE(top.complete);
+  EXPECT_FALSE(top.found);
+  ASSERT_LT(top.evaluated, full.evaluated / 2);
+  // A tenth of the branching: the search stops there, with what it found by then, which
+  // is never better than the optimum.
+  c.max_evaluations = static_cast<int>(top.evaluated + (full.evaluated - top.evaluated) / 10);
+  const CorrelativeResult capped = correlative_match(ref, src, guess, w, c);
+  EXPECT_FALSE(capped.complete);
+  EXPECT_GE(capped.evaluated, c.max_evaluations);
+  EXPECT_LE(capped.evaluated, c.max_evaluations + 4L * c.levels);  // the children of the nodes it stopped in
+  if (capped.found) {
+    EXPECT_LE(capped.score, full.score + 1e-12);
+  }
+  // A cap at what the whole search costs changes nothing.
+  c.max_evaluations = static_cast<int>(full.evaluated);
+  const CorrelativeResult enough = correlative_match(ref, src, guess, w, c);
+  ASSERT_TRUE(enough.found);
+  EXPECT_EQ(enough.evaluated, full.evaluated);
+  EXPECT_LT(translation_distance(enough.pose, full.pose), 1e-12);
+  EXPECT_NEAR(enough.score, full.score, 1e-12);
+}
+
 TEST(CorrelativeMatcher, NoMatchInAnotherPlace) {
   const auto world = umbra::testing::room_world();
   umbra::testing::World other;
