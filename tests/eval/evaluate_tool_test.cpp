@@ -9,12 +9,12 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
-#include <sstream>
 #include <string>
 
 #include "core/angles.hpp"
 #include "geo/local_frame.hpp"
 #include "io/pose_file.hpp"
+#include "support/tool_run.hpp"
 
 namespace umbra {
 namespace {
@@ -26,12 +26,7 @@ struct Outcome {
   std::string out, err;
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testing::slurp;
 
 class EvaluateTool : public ::testing::Test {
  protected:

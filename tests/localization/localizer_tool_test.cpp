@@ -22,6 +22,7 @@
 #include "io/map_file.hpp"
 #include "io/pose_file.hpp"
 #include "loc_fixture.hpp"
+#include "support/tool_run.hpp"
 
 namespace umbra {
 namespace {
@@ -30,12 +31,7 @@ namespace fs = std::filesystem;
 
 const std::string kBin = UMBRA_BIN_DIR;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
+using testing::slurp;
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;

@@ -4,11 +4,9 @@
 // programs say on stderr which one they use when the two differ. The synthetic city
 // block (tests/mapper/block_drive_log.hpp), whose log declares a laser at the robot origin.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -18,6 +16,7 @@
 #include "core/angles.hpp"
 #include "io/map_file.hpp"
 #include "mapper/block_drive_log.hpp"
+#include "support/tool_run.hpp"
 
 namespace umbra {
 namespace {
@@ -25,12 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kBin = UMBRA_BIN_DIR;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
 /// Headings (column 4) of a pose CSV's rows with a pose.
 std::vector<double> headings(const fs::path& csv) {
@@ -60,10 +54,7 @@ class MountingSource : public ::testing::Test {
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
   static int run(const std::string& cmd, std::string* err) {
-    const fs::path e = dir_ / "stderr.txt";
-    const int status = std::system((cmd + " 2>" + e.string()).c_str());
-    *err = slurp(e);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return testing::run_keeping_stderr(cmd, dir_ / "stderr.txt", err);
   }
   static std::string p(const std::string& name) { return (dir_ / name).string(); }
   static fs::path dir_;

@@ -20,6 +20,7 @@
 #include "io/pose_file.hpp"
 #include "mapper/block_drive_log.hpp"
 #include "support/synthetic_world.hpp"
+#include "support/tool_run.hpp"
 
 namespace umbra {
 namespace {
@@ -27,12 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kBin = UMBRA_BIN_DIR;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
 struct Exit {
   int code = -1;

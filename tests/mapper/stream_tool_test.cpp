@@ -4,19 +4,16 @@
 // for the self-check, and it reports its progress (share of the log read, frames, memory) unless
 // --quiet. The synthetic city block driven twice round: the second lap revisits.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "io/map_file.hpp"
 #include "mapper/block_drive_log.hpp"
 #include "support/synthetic_world.hpp"
+#include "support/tool_run.hpp"
 
 namespace umbra {
 namespace {
@@ -34,12 +31,7 @@ std::string line_with(const std::string& text, const std::string& part) {
                                                                                             : end - (begin == std::string::npos ? 0 : begin + 1));
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
 /// Twice round the block, 1 m per scan, odometry 2 % long, RTK fixes over the first and
 /// last 12 m.
@@ -59,10 +51,7 @@ class StreamedMapper : public ::testing::Test {
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
   static int run(const std::string& cmd, std::string* err) {
-    const fs::path e = dir_ / "stderr.txt";
-    const int status = std::system((cmd + " 2>" + e.string()).c_str());
-    *err = slurp(e);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return testing::run_keeping_stderr(cmd, dir_ / "stderr.txt", err);
   }
   static std::string p(const std::string& name) { return (dir_ / name).string(); }
   static fs::path dir_;

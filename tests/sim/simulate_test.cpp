@@ -8,11 +8,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include "io/carmen_reader.hpp"
 #include "io/pose_file.hpp"
+#include "support/tool_run.hpp"
 
 namespace umbra {
 namespace {
@@ -31,12 +31,7 @@ int run(const std::string& args, const fs::path& stderr_file) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
+using testing::slurp;
 
 const std::string kStreet = std::string(UMBRA_SOURCE_DIR) + "/config/worlds/street.yaml";
 
