@@ -232,6 +232,12 @@ recovery:
     min_score: 0.6
     # the branch and bound stops after this many candidate scores, with the best found by then (0: never) [candidates] ([0.0, 1e+09])
     max_evaluations: 0
+    # a candidate farther than distinct_m or distinct_rad from the best scoring this share of it makes the best ambiguous (0: not searched) ([0.0, 1.0])
+    distinct_ratio: 0.0
+    # ... farther than this from the best [m] ([0.0, 1000.0])
+    distinct_m: 1.0
+    # ... or turned more than this [rad] ([0.0, 6.3])
+    distinct_rad: 0.1
   # the map's points are thinned to one per cell for the search [m] ([0.01, 10.0])
   cloud_cell_m: 0.1
   # fewer map points around the prediction: no search on this scan [points] ([1.0, 1e+06])
@@ -291,6 +297,12 @@ map_wide:
     min_score: 0.6
     # the branch and bound stops after this many candidate scores, with the best found by then (0: never) [candidates] ([0.0, 1e+09])
     max_evaluations: 250000
+    # a candidate farther than distinct_m or distinct_rad from the best scoring this share of it makes the best ambiguous (0: not searched) ([0.0, 1.0])
+    distinct_ratio: 0.9
+    # ... farther than this from the best [m] ([0.0, 1000.0])
+    distinct_m: 1.0
+    # ... or turned more than this [rad] ([0.0, 6.3])
+    distinct_rad: 0.1
   # failed widest rounds of the recovery about the prediction before the search over the whole map begins (0: never) [rounds] ([0.0, 1000.0])
   after_widest_rounds: 1
   # share of the searching scans the map-wide search takes once due (the rest: the recovery about the prediction) ([0.0, 1.0])
@@ -328,6 +340,12 @@ tracking_search:
     min_score: 0.45
     # the branch and bound stops after this many candidate scores, with the best found by then (0: never) [candidates] ([0.0, 1e+09])
     max_evaluations: 0
+    # a candidate farther than distinct_m or distinct_rad from the best scoring this share of it makes the best ambiguous (0: not searched) ([0.0, 1.0])
+    distinct_ratio: 0.0
+    # ... farther than this from the best [m] ([0.0, 1000.0])
+    distinct_m: 1.0
+    # ... or turned more than this [rad] ([0.0, 6.3])
+    distinct_rad: 0.1
   # search window: this many of the prediction's 1-sigmas, +- [sigma] ([0.0, 100.0])
   window_sigmas: 3.0
   # ... at least this, +- [m] ([0.0, 100.0])

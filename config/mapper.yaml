@@ -264,6 +264,12 @@ network:
       min_score: 0.45
       # the branch and bound stops after this many candidate scores, with the best found by then (0: never) [candidates] ([0.0, 1e+09])
       max_evaluations: 0
+      # a candidate farther than distinct_m or distinct_rad from the best scoring this share of it makes the best ambiguous (0: not searched) ([0.0, 1.0])
+      distinct_ratio: 0.0
+      # ... farther than this from the best [m] ([0.0, 1000.0])
+      distinct_m: 1.0
+      # ... or turned more than this [rad] ([0.0, 6.3])
+      distinct_rad: 0.1
     # closures correcting the estimate by more than this wait for agreeing closures of other frames [m] ([0.0, 1000.0])
     group_above_correction_m: 0.5
     # agreeing closures needed [closures] ([1.0, 100.0])

@@ -66,12 +66,22 @@ HeadingSearchStep HeadingSearch::step(const MapMatcher& matcher, const MapCloud&
   s.searched = true;
   s.search = registration::correlative_match(grid->grid(), scan, centre, {s.window_m, half}, recovery_.correlative);
   if (config_.best_of_part) {  // the part's best slice, verified after its last slice
-    if (s.search.found && (!part_best_.found || s.search.score > part_best_.score))
+    if (s.search.found && (!part_best_.found || s.search.score > part_best_.score)) {
+      if (part_best_.found) part_second_ = std::max(part_second_, part_best_.score);
       part_best_ = s.search, part_best_odometry_ = odometry, part_best_window_m_ = s.window_m;
+    } else if (s.search.found) {
+      part_second_ = std::max(part_second_, s.search.score);
+    }
+    part_second_ = std::max(part_second_, s.search.runner_up_score);
     s.found = part_best_.found;
     if (!last_slice || !part_best_.found) return s;
-    hold(part_best_, part_best_odometry_, s.part, part_best_window_m_);
-    part_best_ = {};
+    // A distinct candidate of the part nearly as good: the best is ambiguous, no hit.
+    const double ratio = recovery_.correlative.distinct_ratio;
+    const bool ambiguous = ratio > 0.0 && part_second_ >= ratio * part_best_.score;
+    if (!ambiguous) hold(part_best_, part_best_odometry_, s.part, part_best_window_m_);
+    s.found = !ambiguous;
+    s.search.ambiguous = s.search.ambiguous || ambiguous;
+    part_best_ = {}, part_second_ = 0.0;
     return s;
   }
   if (!s.search.found) return s;

@@ -77,7 +77,7 @@ class HeadingSearch {
   /// (the start's work, before its first scan, so that scan searches).
   void prepare(const MapCloud& cloud, SearchGrid* grid) const;
   /// Back to the first heading part, no guess, no hit pending.
-  void restart() { next_ = 0, slice_ = 0, parts_done_ = 0, has_guess_ = false, pending_ = false, part_best_ = {}; }
+  void restart() { next_ = 0, slice_ = 0, parts_done_ = 0, has_guess_ = false, pending_ = false, part_best_ = {}, part_second_ = 0.0; }
   /// Every part of the circle searched since restart(), and no hit left to verify.
   bool swept() const { return parts_done_ >= parts_ && !pending_; }
   /// The heading part the next step searches.
@@ -129,6 +129,7 @@ class HeadingSearch {
   double pending_window_m_ = 0.0;
   /// best_of_part: the best hit of the part's slices so far (found = false: none yet).
   registration::CorrelativeResult part_best_;
+  double part_second_ = 0.0;  ///< the best score of a candidate distinct from part_best_ (other slices, runner-ups)
   Pose2 part_best_odometry_;
   double part_best_window_m_ = 0.0;
 };

@@ -30,8 +30,10 @@ struct MapWideConfig {
   /// The search of each centre, coarser than the recovery's (0.10 m): a whole heading
   /// circle in a few pieces, the ICP refinement takes the hit the rest of the way.
   /// Its branch and bound stops after 250,000 candidate scores (about the costliest piece
-  /// of a quarter circle at 5 levels), with the best found by then.
-  registration::CorrelativeConfig correlative = {0.20, 0.20, 6, 20.0, 200, 0.6, 250000};
+  /// of a quarter circle at 5 levels), with the best found by then; a centre whose best
+  /// has a distinct runner-up (1 m or 0.1 rad away, other slices of its circle included)
+  /// scoring 0.9 of it gives no hit: a place that looks alike as well is no evidence.
+  registration::CorrelativeConfig correlative = {0.20, 0.20, 6, 20.0, 200, 0.6, 250000, 0.9, 1.0, 0.1};
   /// Widest rounds of the recovery about the prediction, without a re-acquisition,
   /// before the map-wide search begins (0: no map-wide search).
   int after_widest_rounds = 1;

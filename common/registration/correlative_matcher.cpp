@@ -22,6 +22,12 @@ class Search {
 
   bool exhausted() const { return max_evaluations_ > 0 && evaluated >= max_evaluations_; }
 
+  /// Candidates near `c` (rotation within rotations, translation within cells) are left
+  /// out of the search from now on: the runner-up's search.
+  void exclude(const Candidate& c, int rotations, double cells) {
+    excluded_ = true, ex_ = c, ex_rotations_ = rotations, ex_cells_ = cells;
+  }
+
   double score(int level, const Candidate& c) const {
     double s = 0.0;
     for (const auto& cell : cells_[static_cast<std::size_t>(c.rotation)])
@@ -32,6 +38,7 @@ class Search {
 
   // Depth-first branch and bound below a candidate at `level`.
   void branch(int level, const Candidate& c, Candidate* best) const {
+    if (near(level, c)) return;
     if (level == 0) {
       if (c.score > best->score) *best = c;
       return;
@@ -56,9 +63,22 @@ class Search {
 
  private:
   const LikelihoodGrid& grid_;
+  // Every candidate of the block below `c` at `level` is near the excluded one.
+  bool near(int level, const Candidate& c) const {
+    if (!excluded_ || std::abs(c.rotation - ex_.rotation) > ex_rotations_) return false;
+    const int size = (1 << level) - 1;
+    const double fx = std::max(std::abs(c.dx - ex_.dx), std::abs(c.dx + size - ex_.dx));
+    const double fy = std::max(std::abs(c.dy - ex_.dy), std::abs(c.dy + size - ex_.dy));
+    return std::hypot(fx, fy) <= ex_cells_;
+  }
+
   const std::vector<std::vector<Eigen::Vector2i>>& cells_;
   int window_;
   long max_evaluations_;
+  bool excluded_ = false;
+  Candidate ex_;
+  int ex_rotations_ = 0;
+  double ex_cells_ = 0.0;
 };
 
 std::vector<Eigen::Vector2d> thinned_source(const ScanPoints& source, const CorrelativeConfig& config) {
@@ -126,14 +146,35 @@ CorrelativeResult search_grid(const LikelihoodGrid& grid, const std::vector<Eige
     }
     search.branch(top, c, &best);
   }
+  const auto pose_of = [&](const Candidate& c) {
+    return Pose2(guess.x + c.dx * res, guess.y + c.dy * res,
+                 wrap_angle(guess.heading + angles[static_cast<std::size_t>(c.rotation)]));
+  };
+  const bool found = best.score > config.min_score * n;
+  if (found && config.distinct_ratio > 0.0 && !search.exhausted()) {
+    // The runner-up: the roots again, with the best's neighbourhood left out and the bar
+    // at distinct_ratio of its score.
+    search.exclude(best, static_cast<int>(std::floor(config.distinct_rad / std::max(step, 1e-12))),
+                   config.distinct_m / res);
+    Candidate second{0, 0, 0, std::max(config.min_score, config.distinct_ratio * best.score / n) * n};
+    const double bar = second.score;
+    for (const auto& c : roots) {
+      if (c.score <= second.score || search.exhausted()) break;
+      search.branch(top, c, &second);
+    }
+    if (second.score > bar) {
+      result.ambiguous = true;
+      result.runner_up_score = second.score / n;
+      result.runner_up = pose_of(second);
+    }
+  }
   result.evaluated = search.evaluated;
   Candidate at_guess{half_rot, 0, 0, 0.0};
   result.guess_score = search.score(0, at_guess) / n;
-  if (best.score <= config.min_score * n) return result;
+  if (!found) return result;
   result.found = true;
   result.score = best.score / n;
-  result.pose = Pose2(guess.x + best.dx * res, guess.y + best.dy * res,
-                      wrap_angle(guess.heading + angles[static_cast<std::size_t>(best.rotation)]));
+  result.pose = pose_of(best);
   return result;
 }
 

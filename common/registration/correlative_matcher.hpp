@@ -25,6 +25,13 @@ struct CorrelativeConfig {
   /// exhaustive search). Best first, the most promising candidates are the ones
   /// searched: a latency bound.
   int max_evaluations = 0;
+  /// The runner-up (0: not searched): after the best, the best candidate farther than
+  /// distinct_m from it or turned more than distinct_rad, above this share of the best's
+  /// score. A place that looks alike nearly as well (a corridor's repeated doors) makes
+  /// the best ambiguous.
+  double distinct_ratio = 0.0;
+  double distinct_m = 1.0;
+  double distinct_rad = 0.1;
 };
 
 struct SearchWindow {
@@ -40,6 +47,10 @@ struct CorrelativeResult {
   int rotations = 0;       ///< rotations searched
   long evaluated = 0;      ///< candidate scores computed (all levels)
   bool complete = true;    ///< false: stopped at max_evaluations, the best found by then
+  /// distinct_ratio: a distinct candidate scores at least that share of the best.
+  bool ambiguous = false;
+  double runner_up_score = 0.0;  ///< its score (0 when none), mean likelihood as score
+  Pose2 runner_up;
 };
 
 CorrelativeResult correlative_match(const ScanPoints& reference, const ScanPoints& source, const Pose2& guess,

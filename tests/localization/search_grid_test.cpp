@@ -214,6 +214,20 @@ TEST_F(SpreadSearch, BestOfPartVerifiesThePartsBestSliceAfterItsLast) {
   EXPECT_LT(translation_distance(verified.match.pose, drive_->truth[kAt]), 0.3);
   EXPECT_LT(std::abs(angle_diff(verified.match.pose.heading, drive_->truth[kAt].heading)), 0.05);
   EXPECT_TRUE(hs.swept());
+  // With a runner-up ratio below the turned place's share of the best (0.46 / 0.94), the
+  // part is ambiguous across its slices: no hit is verified, and the circle is swept.
+  rc.correlative.distinct_ratio = 0.45;
+  HeadingSearch strict(c, rc);
+  strict.set_anchor(drive_->truth[kAt].translation(), 0.1, drive_->odometry[kAt]);
+  bool any = false, ambiguous = false;
+  for (int k = 0; k < 40 && !strict.swept(); ++k) {
+    const HeadingSearchStep s = strict.step(matcher, cloud, &grid, points(kAt), still);
+    any = any || s.verified_hit;
+    ambiguous = ambiguous || s.search.ambiguous;
+  }
+  EXPECT_TRUE(strict.swept());
+  EXPECT_FALSE(any);
+  EXPECT_TRUE(ambiguous);
 }
 
 }  // namespace

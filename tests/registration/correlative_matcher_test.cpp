@@ -109,6 +109,45 @@ TEST(CorrelativeMatcher, MaxEvaluationsStopsWithTheBestFoundByThen) {
   EXPECT_NEAR(enough.score, full.score, 1e-12);
 }
 
+// The runner-up (distinct_ratio): a rectangular room with a pillar in each of two
+// opposite corners looks the same turned by half a turn about its centre, so the best has
+// a distinct runner-up scoring as well, there; a cupboard in one corner makes the best unique.
+TEST(CorrelativeMatcher, ARunnerUpAsGoodElsewhereMakesTheBestAmbiguous) {
+  umbra::testing::World twin;
+  twin.add_box(-5, -3, 5, 3);
+  twin.circles.push_back({{-3.5, -1.8}, 0.3});
+  twin.circles.push_back({{3.5, 1.8}, 0.3});
+  umbra::testing::World single = twin;
+  single.add_box(-4.5, 1.2, -2.5, 2.5);  // a cupboard in one corner
+  const Pose2 truth(1.0, -0.5, 0.3);
+  const Pose2 turned = Pose2(0.0, 0.0, kPi) * truth;  // the same view in the twin room
+  SearchWindow w;
+  w.translation_m = 3.0, w.rotation_rad = kPi;
+  CorrelativeConfig c;
+  c.distinct_ratio = 0.9;
+  const auto search = [&](const umbra::testing::World& world) {
+    ScanPoints ref = points_at(world, Pose2(), 0.0, 1);  // the whole room: forward and back
+    const Pose2 back(0.0, 0.0, kPi);
+    for (const auto& p : points_at(world, back, 0.0, 3).points) ref.points.push_back(back.transform(p));
+    return correlative_match(ref, points_at(world, truth, 0.0, 2), Pose2(), w, c);
+  };
+  const CorrelativeResult a = search(twin);
+  ASSERT_TRUE(a.found);
+  EXPECT_TRUE(a.ambiguous);
+  EXPECT_GE(a.runner_up_score, 0.9 * a.score);
+  // The best and the runner-up are the two views, in either order.
+  const bool best_true = translation_distance(a.pose, truth) < 0.3;
+  EXPECT_LT(translation_distance(best_true ? a.runner_up : a.pose, turned), 0.3);
+  EXPECT_LT(translation_distance(best_true ? a.pose : a.runner_up, truth), 0.3);
+  const CorrelativeResult b = search(single);
+  ASSERT_TRUE(b.found);
+  EXPECT_FALSE(b.ambiguous);
+  EXPECT_LT(translation_distance(b.pose, truth), 0.3);
+  EXPECT_LT(b.runner_up_score, 0.9 * b.score);
+  c.distinct_ratio = 0.0;  // not searched: never ambiguous
+  EXPECT_FALSE(search(twin).ambiguous);
+}
+
 TEST(CorrelativeMatcher, NoMatchInAnotherPlace) {
   const auto world = umbra::testing::room_world();
   umbra::testing::World other;
