@@ -264,7 +264,7 @@ network:
       min_score: 0.45
       # the branch and bound stops after this many candidate scores, with the best found by then (0: never) [candidates] ([0.0, 1e+09])
       max_evaluations: 0
-      # a candidate farther than distinct_m or distinct_rad from the best scoring this share of it makes the best ambiguous (0: not searched) ([0.0, 1.0])
+      # a candidate farther than distinct_m or distinct_rad from the best scoring this share of it makes the best ambiguous, no match (0: not searched) ([0.0, 1.0])
       distinct_ratio: 0.0
       # ... farther than this from the best [m] ([0.0, 1000.0])
       distinct_m: 1.0

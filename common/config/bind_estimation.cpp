@@ -62,7 +62,7 @@ void bind(ParamSet& p, const std::string& prefix, registration::CorrelativeConfi
   p.add(k + "max_evaluations", &c.max_evaluations, {0, 1e9}, "candidates",
         "the branch and bound stops after this many candidate scores, with the best found by then (0: never)");
   p.add(k + "distinct_ratio", &c.distinct_ratio, {0.0, 1.0}, "",
-        "a candidate farther than distinct_m or distinct_rad from the best scoring this share of it makes the best ambiguous (0: not searched)");
+        "a candidate farther than distinct_m or distinct_rad from the best scoring this share of it makes the best ambiguous, no match (0: not searched)");
   p.add(k + "distinct_m", &c.distinct_m, {0.0, 1000.0}, "m", "... farther than this from the best");
   p.add(k + "distinct_rad", &c.distinct_rad, {0.0, 6.3}, "rad", "... or turned more than this");
 }

@@ -72,6 +72,8 @@ HeadingSearchStep HeadingSearch::step(const MapMatcher& matcher, const MapCloud&
     } else if (s.search.found) {
       part_second_ = std::max(part_second_, s.search.score);
     }
+    // An ambiguous slice (no match of its own) holds two rivals of any other slice's best.
+    if (s.search.ambiguous) part_second_ = std::max(part_second_, s.search.score);
     part_second_ = std::max(part_second_, s.search.runner_up_score);
     s.found = part_best_.found;
     if (!last_slice || !part_best_.found) return s;

@@ -139,13 +139,10 @@ CorrelativeResult search_grid(const LikelihoodGrid& grid, const std::vector<Eige
   const double n = static_cast<double>(src.size());
   Candidate best{0, 0, 0, config.min_score * n};
   for (const auto& c : roots) {
-    if (c.score <= best.score) break;
-    if (search.exhausted()) {
-      result.complete = false;
-      break;
-    }
+    if (c.score <= best.score || search.exhausted()) break;
     search.branch(top, c, &best);
   }
+  result.complete = !search.exhausted();
   const auto pose_of = [&](const Candidate& c) {
     return Pose2(guess.x + c.dx * res, guess.y + c.dy * res,
                  wrap_angle(guess.heading + angles[static_cast<std::size_t>(c.rotation)]));
@@ -172,7 +169,7 @@ CorrelativeResult search_grid(const LikelihoodGrid& grid, const std::vector<Eige
   Candidate at_guess{half_rot, 0, 0, 0.0};
   result.guess_score = search.score(0, at_guess) / n;
   if (!found) return result;
-  result.found = true;
+  result.found = !result.ambiguous;  // an ambiguous best is reported, but is no match
   result.score = best.score / n;
   result.pose = pose_of(best);
   return result;

@@ -28,7 +28,8 @@ struct CorrelativeConfig {
   /// The runner-up (0: not searched): after the best, the best candidate farther than
   /// distinct_m from it or turned more than distinct_rad, above this share of the best's
   /// score. A place that looks alike nearly as well (a corridor's repeated doors) makes
-  /// the best ambiguous.
+  /// the best ambiguous, and an ambiguous best is no match (found false, pose and score
+  /// still the best's).
   double distinct_ratio = 0.0;
   double distinct_m = 1.0;
   double distinct_rad = 0.1;
@@ -47,7 +48,8 @@ struct CorrelativeResult {
   int rotations = 0;       ///< rotations searched
   long evaluated = 0;      ///< candidate scores computed (all levels)
   bool complete = true;    ///< false: stopped at max_evaluations, the best found by then
-  /// distinct_ratio: a distinct candidate scores at least that share of the best.
+  /// distinct_ratio: a distinct candidate scores at least that share of the best (found
+  /// is then false).
   bool ambiguous = false;
   double runner_up_score = 0.0;  ///< its score (0 when none), mean likelihood as score
   Pose2 runner_up;

@@ -132,8 +132,8 @@ TEST(CorrelativeMatcher, ARunnerUpAsGoodElsewhereMakesTheBestAmbiguous) {
     return correlative_match(ref, points_at(world, truth, 0.0, 2), Pose2(), w, c);
   };
   const CorrelativeResult a = search(twin);
-  ASSERT_TRUE(a.found);
-  EXPECT_TRUE(a.ambiguous);
+  EXPECT_FALSE(a.found);  // reported, but no match
+  ASSERT_TRUE(a.ambiguous);
   EXPECT_GE(a.runner_up_score, 0.9 * a.score);
   // The best and the runner-up are the two views, in either order.
   const bool best_true = translation_distance(a.pose, truth) < 0.3;
@@ -145,7 +145,9 @@ TEST(CorrelativeMatcher, ARunnerUpAsGoodElsewhereMakesTheBestAmbiguous) {
   EXPECT_LT(translation_distance(b.pose, truth), 0.3);
   EXPECT_LT(b.runner_up_score, 0.9 * b.score);
   c.distinct_ratio = 0.0;  // not searched: never ambiguous
-  EXPECT_FALSE(search(twin).ambiguous);
+  const CorrelativeResult plain = search(twin);
+  EXPECT_TRUE(plain.found);
+  EXPECT_FALSE(plain.ambiguous);
 }
 
 TEST(CorrelativeMatcher, NoMatchInAnotherPlace) {
