@@ -62,7 +62,6 @@ class Search {
   mutable long evaluated = 0;
 
  private:
-  const LikelihoodGrid& grid_;
   // Every candidate of the block below `c` at `level` is near the excluded one.
   bool near(int level, const Candidate& c) const {
     if (!excluded_ || std::abs(c.rotation - ex_.rotation) > ex_rotations_) return false;
@@ -72,6 +71,7 @@ class Search {
     return std::hypot(fx, fy) <= ex_cells_;
   }
 
+  const LikelihoodGrid& grid_;
   const std::vector<std::vector<Eigen::Vector2i>>& cells_;
   int window_;
   long max_evaluations_;

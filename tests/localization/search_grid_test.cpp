@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <vector>
 
 #include "localization/heading_search.hpp"
@@ -192,7 +191,7 @@ TEST_F(SpreadSearch, BestOfPartVerifiesThePartsBestSliceAfterItsLast) {
   ASSERT_EQ(hs.parts(), 1);
   SearchGrid grid;
   hs.set_anchor(drive_->truth[kAt].translation(), 0.1, drive_->odometry[kAt]);
-  const Pose2 still = drive_->odometry[kAt];  // the robot stands: every slice sees scan 0
+  const Pose2 still = drive_->odometry[kAt];  // the robot stands: every slice sees scan kAt
   std::vector<registration::CorrelativeResult> slices;
   HeadingSearchStep verified;
   for (int k = 0; k < 40 && !verified.verified_hit; ++k) {

@@ -8,13 +8,12 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/angles.hpp"
 #include "io/map_file.hpp"
+#include "io/pose_file.hpp"
 #include "mapper/block_drive_log.hpp"
 #include "support/tool_run.hpp"
 
@@ -24,21 +23,10 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kBin = UMBRA_BIN_DIR;
 
-using testing::slurp;
-
-/// Headings (column 4) of a pose CSV's rows with a pose.
+/// Headings of a pose CSV's rows (io/pose_file.hpp's reader).
 std::vector<double> headings(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);  // header
   std::vector<double> h;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string field;
-    for (int k = 0; k < 4 && std::getline(row, field, ','); ++k) {
-    }
-    if (!field.empty()) h.push_back(std::stod(field));
-  }
+  for (const io::PoseRow& r : io::read_pose_csv(csv.string()).rows) h.push_back(r.pose.heading);
   return h;
 }
 
