@@ -66,24 +66,23 @@ HeadingSearchStep HeadingSearch::step(const MapMatcher& matcher, const MapCloud&
   s.searched = true;
   s.search = registration::correlative_match(grid->grid(), scan, centre, {s.window_m, half}, recovery_.correlative);
   if (config_.best_of_part) {  // the part's best slice, verified after its last slice
-    if (s.search.found && (!part_best_.found || s.search.score > part_best_.score)) {
-      if (part_best_.found) part_second_ = std::max(part_second_, part_best_.score);
+    // Every slice's best (an ambiguous one's too) and runner-up are the part's
+    // candidates; the best of those that are no match of their own is the part's.
+    if (s.search.found || s.search.ambiguous) part_candidates_.push_back({s.search.score, s.search.pose, odometry});
+    if (s.search.ambiguous) part_candidates_.push_back({s.search.runner_up_score, s.search.runner_up, odometry});
+    if (s.search.found && (!part_best_.found || s.search.score > part_best_.score))
       part_best_ = s.search, part_best_odometry_ = odometry, part_best_window_m_ = s.window_m;
-    } else if (s.search.found) {
-      part_second_ = std::max(part_second_, s.search.score);
-    }
-    // An ambiguous slice (no match of its own) holds two rivals of any other slice's best.
-    if (s.search.ambiguous) part_second_ = std::max(part_second_, s.search.score);
-    part_second_ = std::max(part_second_, s.search.runner_up_score);
     s.found = part_best_.found;
-    if (!last_slice || !part_best_.found) return s;
-    // A distinct candidate of the part nearly as good: the best is ambiguous, no hit.
-    const double ratio = recovery_.correlative.distinct_ratio;
-    const bool ambiguous = ratio > 0.0 && part_second_ >= ratio * part_best_.score;
+    if (!last_slice || !part_best_.found) {
+      if (last_slice) part_candidates_.clear();
+      return s;
+    }
+    const bool ambiguous = part_ambiguous();
     if (!ambiguous) hold(part_best_, part_best_odometry_, s.part, part_best_window_m_);
     s.found = !ambiguous;
     s.search.ambiguous = s.search.ambiguous || ambiguous;
-    part_best_ = {}, part_second_ = 0.0;
+    part_best_ = {};
+    part_candidates_.clear();
     return s;
   }
   if (!s.search.found) return s;
@@ -96,6 +95,20 @@ HeadingSearchStep HeadingSearch::step(const MapMatcher& matcher, const MapCloud&
   // The hit is refined and verified on the next scan (this one has done its search).
   hold(s.search, odometry, s.part, s.window_m);
   return s;
+}
+
+bool HeadingSearch::part_ambiguous() const {
+  const registration::CorrelativeConfig& c = recovery_.correlative;
+  if (!(c.distinct_ratio > 0.0)) return false;
+  for (const PartCandidate& k : part_candidates_) {
+    if (k.score < c.distinct_ratio * part_best_.score) continue;
+    // Moved to the best's scan by the odometry between (the slices are searched on
+    // successive scans); the same place seen by two slices (their edges overlap) is no rival.
+    const Pose2 at = k.pose.compose(k.odometry.between(part_best_odometry_));
+    if (translation_distance(at, part_best_.pose) > c.distinct_m || heading_distance(at, part_best_.pose) > c.distinct_rad)
+      return true;
+  }
+  return false;
 }
 
 void HeadingSearch::hold(const registration::CorrelativeResult& search, const Pose2& odometry, int part,

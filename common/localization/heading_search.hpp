@@ -17,6 +17,7 @@
 // frames with the recovery's tests (verify_hit); the localizer then confirms it on the
 // next scans before it reports `matched`.
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/pose2.hpp"
 #include "localization/map_cloud.hpp"
@@ -77,7 +78,7 @@ class HeadingSearch {
   /// (the start's work, before its first scan, so that scan searches).
   void prepare(const MapCloud& cloud, SearchGrid* grid) const;
   /// Back to the first heading part, no guess, no hit pending.
-  void restart() { next_ = 0, slice_ = 0, parts_done_ = 0, has_guess_ = false, pending_ = false, part_best_ = {}, part_second_ = 0.0; }
+  void restart() { next_ = 0, slice_ = 0, parts_done_ = 0, has_guess_ = false, pending_ = false, part_best_ = {}, part_candidates_.clear(); }
   /// Every part of the circle searched since restart(), and no hit left to verify.
   bool swept() const { return parts_done_ >= parts_ && !pending_; }
   /// The heading part the next step searches.
@@ -107,6 +108,9 @@ class HeadingSearch {
   /// Top-level candidates of a search of half-width half_rad at this lever arm.
   double top_candidates(double lever_m, double half_rad) const;
   int slices(double lever_m) const;  ///< slices of a part at this lever arm (max_candidates_per_scan)
+  /// best_of_part: a candidate of the part distinct from its best (distinct_m or
+  /// distinct_rad away) scores correlative.distinct_ratio of it.
+  bool part_ambiguous() const;
   /// The hit of a search to verify on the next scan.
   void hold(const registration::CorrelativeResult& search, const Pose2& odometry, int part, double window_m);
 
@@ -129,7 +133,13 @@ class HeadingSearch {
   double pending_window_m_ = 0.0;
   /// best_of_part: the best hit of the part's slices so far (found = false: none yet).
   registration::CorrelativeResult part_best_;
-  double part_second_ = 0.0;  ///< the best score of a candidate distinct from part_best_ (other slices, runner-ups)
+  /// best_of_part: each slice's best and runner-up, at the odometry of its scan.
+  struct PartCandidate {
+    double score = 0.0;
+    Pose2 pose;
+    Pose2 odometry;
+  };
+  std::vector<PartCandidate> part_candidates_;
   Pose2 part_best_odometry_;
   double part_best_window_m_ = 0.0;
 };

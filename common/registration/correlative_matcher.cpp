@@ -23,9 +23,11 @@ class Search {
   bool exhausted() const { return max_evaluations_ > 0 && evaluated >= max_evaluations_; }
 
   /// Candidates near `c` (rotation within rotations, translation within cells) are left
-  /// out of the search from now on: the runner-up's search.
-  void exclude(const Candidate& c, int rotations, double cells) {
-    excluded_ = true, ex_ = c, ex_rotations_ = rotations, ex_cells_ = cells;
+  /// out of the search from now on: the runner-up's search. `period` is the rotation
+  /// steps of a whole turn when the window's rotations reach round it (0: they do not):
+  /// rotations a turn apart are the same heading.
+  void exclude(const Candidate& c, int rotations, double cells, double period) {
+    excluded_ = true, ex_ = c, ex_rotations_ = rotations, ex_cells_ = cells, ex_period_ = period;
   }
 
   double score(int level, const Candidate& c) const {
@@ -64,7 +66,10 @@ class Search {
  private:
   // Every candidate of the block below `c` at `level` is near the excluded one.
   bool near(int level, const Candidate& c) const {
-    if (!excluded_ || std::abs(c.rotation - ex_.rotation) > ex_rotations_) return false;
+    if (!excluded_) return false;
+    double turn = std::abs(c.rotation - ex_.rotation);
+    if (ex_period_ > 0.0) turn = std::min(turn, std::abs(turn - ex_period_));
+    if (turn > ex_rotations_) return false;
     const int size = (1 << level) - 1;
     const double fx = std::max(std::abs(c.dx - ex_.dx), std::abs(c.dx + size - ex_.dx));
     const double fy = std::max(std::abs(c.dy - ex_.dy), std::abs(c.dy + size - ex_.dy));
@@ -79,6 +84,7 @@ class Search {
   Candidate ex_;
   int ex_rotations_ = 0;
   double ex_cells_ = 0.0;
+  double ex_period_ = 0.0;
 };
 
 std::vector<Eigen::Vector2d> thinned_source(const ScanPoints& source, const CorrelativeConfig& config) {
@@ -151,8 +157,9 @@ CorrelativeResult search_grid(const LikelihoodGrid& grid, const std::vector<Eige
   if (found && config.distinct_ratio > 0.0 && !search.exhausted()) {
     // The runner-up: the roots again, with the best's neighbourhood left out and the bar
     // at distinct_ratio of its score.
+    const double period = step > 0.0 && 2.0 * half_rot * step >= 2.0 * kPi - step ? 2.0 * kPi / step : 0.0;
     search.exclude(best, static_cast<int>(std::floor(config.distinct_rad / std::max(step, 1e-12))),
-                   config.distinct_m / res);
+                   config.distinct_m / res, period);
     Candidate second{0, 0, 0, std::max(config.min_score, config.distinct_ratio * best.score / n) * n};
     const double bar = second.score;
     for (const auto& c : roots) {

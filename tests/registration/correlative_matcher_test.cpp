@@ -144,6 +144,16 @@ TEST(CorrelativeMatcher, ARunnerUpAsGoodElsewhereMakesTheBestAmbiguous) {
   EXPECT_FALSE(b.ambiguous);
   EXPECT_LT(translation_distance(b.pose, truth), 0.3);
   EXPECT_LT(b.runner_up_score, 0.9 * b.score);
+  // The whole circle searched about a guess turned half a turn from the truth: the best
+  // lies at both ends of the window's rotations, one heading, and is no rival of itself.
+  const Pose2 opposite(0.0, 0.0, wrap_angle(truth.heading + kPi - 0.002));
+  ScanPoints room = points_at(single, Pose2(), 0.0, 1);
+  const Pose2 back(0.0, 0.0, kPi);
+  for (const auto& p : points_at(single, back, 0.0, 3).points) room.points.push_back(back.transform(p));
+  const CorrelativeResult e = correlative_match(room, points_at(single, truth, 0.0, 2), opposite, w, c);
+  ASSERT_TRUE(e.found) << "runner-up " << e.runner_up_score << " of " << e.score;
+  EXPECT_FALSE(e.ambiguous);
+  EXPECT_LT(translation_distance(e.pose, truth), 0.3);
   c.distinct_ratio = 0.0;  // not searched: never ambiguous
   const CorrelativeResult plain = search(twin);
   EXPECT_TRUE(plain.found);
