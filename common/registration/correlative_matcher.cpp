@@ -14,6 +14,25 @@ struct Candidate {
   double score = 0.0;  ///< sum of likelihoods (an upper bound above level 0)
 };
 
+// Candidates within `rotations` steps and `cells` of a centre are its neighbourhood:
+// one place (the runner-up must lie farther). `period`: the rotation steps of a whole
+// turn when the window's rotations reach round it (0: they do not), rotations a turn
+// apart being the same heading. `size`: the candidate's block at its level (cells - 1),
+// all of which must be inside.
+struct Neighbourhood {
+  int rotations = 0;
+  double cells = 0.0;
+  double period = 0.0;
+  bool contains(const Candidate& centre, const Candidate& c, int size = 0) const {
+    double turn = std::abs(c.rotation - centre.rotation);
+    if (period > 0.0) turn = std::min(turn, std::abs(turn - period));
+    if (turn > rotations) return false;
+    const double fx = std::max(std::abs(c.dx - centre.dx), std::abs(c.dx + size - centre.dx));
+    const double fy = std::max(std::abs(c.dy - centre.dy), std::abs(c.dy + size - centre.dy));
+    return std::hypot(fx, fy) <= cells;
+  }
+};
+
 class Search {
  public:
   Search(const LikelihoodGrid& grid, const std::vector<std::vector<Eigen::Vector2i>>& cells, int window_cells,
@@ -22,13 +41,20 @@ class Search {
 
   bool exhausted() const { return max_evaluations_ > 0 && evaluated >= max_evaluations_; }
 
-  /// Candidates near `c` (rotation within rotations, translation within cells) are left
-  /// out of the search from now on: the runner-up's search. `period` is the rotation
-  /// steps of a whole turn when the window's rotations reach round it (0: they do not):
-  /// rotations a turn apart are the same heading.
-  void exclude(const Candidate& c, int rotations, double cells, double period) {
-    excluded_ = true, ex_ = c, ex_rotations_ = rotations, ex_cells_ = cells, ex_period_ = period;
+  /// Leaves scoring above ratio of the best so far (and above floor) are kept as they
+  /// are scored: candidates for the runner-up, found on the best's way at no cost.
+  void keep_leaves(double ratio, double floor) { keep_ratio_ = ratio, keep_floor_ = floor; }
+  /// The best kept leaf outside `around` of `best` scoring above `bar` (score 0: none).
+  Candidate kept_rival(const Candidate& best, const Neighbourhood& around, double bar) const {
+    Candidate rival;
+    for (const Candidate& c : kept_)
+      if (c.score > bar && c.score > rival.score && !around.contains(best, c)) rival = c;
+    return rival;
   }
+
+  /// Candidates in `around` of `c` are left out of the search from now on: the
+  /// runner-up's search.
+  void exclude(const Candidate& c, const Neighbourhood& around) { excluded_ = true, ex_ = c, around_ = around; }
 
   double score(int level, const Candidate& c) const {
     double s = 0.0;
@@ -39,9 +65,10 @@ class Search {
   }
 
   // Depth-first branch and bound below a candidate at `level`.
-  void branch(int level, const Candidate& c, Candidate* best) const {
-    if (near(level, c)) return;
+  void branch(int level, const Candidate& c, Candidate* best) {
+    if (excluded_ && around_.contains(ex_, c, (1 << level) - 1)) return;
     if (level == 0) {
+      if (keep_ratio_ > 0.0) keep(c, *best);
       if (c.score > best->score) *best = c;
       return;
     }
@@ -64,16 +91,16 @@ class Search {
   mutable long evaluated = 0;
 
  private:
-  // Every candidate of the block below `c` at `level` is near the excluded one.
-  bool near(int level, const Candidate& c) const {
-    if (!excluded_) return false;
-    double turn = std::abs(c.rotation - ex_.rotation);
-    if (ex_period_ > 0.0) turn = std::min(turn, std::abs(turn - ex_period_));
-    if (turn > ex_rotations_) return false;
-    const int size = (1 << level) - 1;
-    const double fx = std::max(std::abs(c.dx - ex_.dx), std::abs(c.dx + size - ex_.dx));
-    const double fy = std::max(std::abs(c.dy - ex_.dy), std::abs(c.dy + size - ex_.dy));
-    return std::hypot(fx, fy) <= ex_cells_;
+  void keep(const Candidate& c, const Candidate& best) {
+    const double top = std::max(best.score, c.score);
+    if (!(c.score > std::max(keep_floor_, keep_ratio_ * top))) return;
+    if (kept_.size() >= 2 * pruned_size_ + 64) {  // drop those the rising bar has passed
+      const double bar = std::max(keep_floor_, keep_ratio_ * top);
+      kept_.erase(std::remove_if(kept_.begin(), kept_.end(), [bar](const Candidate& k) { return !(k.score > bar); }),
+                  kept_.end());
+      pruned_size_ = kept_.size();
+    }
+    kept_.push_back(c);
   }
 
   const LikelihoodGrid& grid_;
@@ -82,9 +109,10 @@ class Search {
   long max_evaluations_;
   bool excluded_ = false;
   Candidate ex_;
-  int ex_rotations_ = 0;
-  double ex_cells_ = 0.0;
-  double ex_period_ = 0.0;
+  Neighbourhood around_;
+  double keep_ratio_ = 0.0, keep_floor_ = 0.0;
+  std::vector<Candidate> kept_;
+  std::size_t pruned_size_ = 0;
 };
 
 std::vector<Eigen::Vector2d> thinned_source(const ScanPoints& source, const CorrelativeConfig& config) {
@@ -129,6 +157,8 @@ CorrelativeResult search_grid(const LikelihoodGrid& grid, const std::vector<Eige
   result.rotations = static_cast<int>(cells.size());
   const int window_cells = static_cast<int>(std::ceil(window.translation_m / res));
   Search search(grid, cells, window_cells, config.max_evaluations);
+  const double n = static_cast<double>(src.size());
+  if (config.distinct_ratio > 0.0) search.keep_leaves(config.distinct_ratio, config.min_score * n);
 
   // Top-level candidates over the whole window, best first.
   const int top = levels - 1;
@@ -142,7 +172,6 @@ CorrelativeResult search_grid(const LikelihoodGrid& grid, const std::vector<Eige
         roots.push_back(c);
       }
   std::sort(roots.begin(), roots.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
-  const double n = static_cast<double>(src.size());
   Candidate best{0, 0, 0, config.min_score * n};
   for (const auto& c : roots) {
     if (c.score <= best.score || search.exhausted()) break;
@@ -155,16 +184,25 @@ CorrelativeResult search_grid(const LikelihoodGrid& grid, const std::vector<Eige
   };
   const bool found = best.score > config.min_score * n;
   if (found && config.distinct_ratio > 0.0 && !search.exhausted()) {
-    // The runner-up: the roots again, with the best's neighbourhood left out and the bar
-    // at distinct_ratio of its score.
-    const double period = step > 0.0 && 2.0 * half_rot * step >= 2.0 * kPi - step ? 2.0 * kPi / step : 0.0;
-    search.exclude(best, static_cast<int>(std::floor(config.distinct_rad / std::max(step, 1e-12))),
-                   config.distinct_m / res, period);
-    Candidate second{0, 0, 0, std::max(config.min_score, config.distinct_ratio * best.score / n) * n};
-    const double bar = second.score;
-    for (const auto& c : roots) {
-      if (c.score <= second.score || search.exhausted()) break;
-      search.branch(top, c, &second);
+    // The runner-up: a distinct candidate above distinct_ratio of the best's score. The
+    // leaves scored on the way to the best may hold one already (the best is then
+    // ambiguous at no cost; the rival reported is the best of those, not necessarily the
+    // best of all); else the roots again, with the best's neighbourhood left out and the
+    // bar at that share.
+    Neighbourhood around;
+    around.rotations = static_cast<int>(std::floor(config.distinct_rad / std::max(step, 1e-12)));
+    around.cells = config.distinct_m / res;
+    around.period = step > 0.0 && 2.0 * half_rot * step >= 2.0 * kPi - step ? 2.0 * kPi / step : 0.0;
+    const double bar = std::max(config.min_score, config.distinct_ratio * best.score / n) * n;
+    Candidate second = search.kept_rival(best, around, bar);
+    if (!(second.score > bar)) {
+      search.keep_leaves(0.0, 0.0);
+      search.exclude(best, around);
+      second.score = bar;
+      for (const auto& c : roots) {
+        if (c.score <= second.score || search.exhausted()) break;
+        search.branch(top, c, &second);
+      }
     }
     if (second.score > bar) {
       result.ambiguous = true;

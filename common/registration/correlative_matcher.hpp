@@ -25,11 +25,13 @@ struct CorrelativeConfig {
   /// exhaustive search). Best first, the most promising candidates are the ones
   /// searched: a latency bound.
   int max_evaluations = 0;
-  /// The runner-up (0: not searched): after the best, the best candidate farther than
-  /// distinct_m from it or turned more than distinct_rad, above this share of the best's
-  /// score. A place that looks alike nearly as well (a corridor's repeated doors) makes
-  /// the best ambiguous, and an ambiguous best is no match (found false, pose and score
-  /// still the best's).
+  /// The runner-up (0: not searched): a candidate farther than distinct_m from the best
+  /// or turned more than distinct_rad, above this share of the best's score. A place
+  /// that looks alike nearly as well (a corridor's repeated doors) makes the best
+  /// ambiguous, and an ambiguous best is no match (found false, pose and score still the
+  /// best's). The leaves scored on the way to the best are looked at first; only when
+  /// none of them is such a rival does a second branch and bound (the best's
+  /// neighbourhood left out) search for one, within what is left of max_evaluations.
   double distinct_ratio = 0.0;
   double distinct_m = 1.0;
   double distinct_rad = 0.1;

@@ -158,6 +158,13 @@ TEST(CorrelativeMatcher, ARunnerUpAsGoodElsewhereMakesTheBestAmbiguous) {
   const CorrelativeResult plain = search(twin);
   EXPECT_TRUE(plain.found);
   EXPECT_FALSE(plain.ambiguous);
+  // The twin view is scored on the way to the best: the rival costs no second search
+  // (the same evaluations as without the ratio). In the room with the cupboard no leaf
+  // of that search is a rival, and the second search over the roots proves it.
+  EXPECT_EQ(a.evaluated, plain.evaluated);
+  const CorrelativeResult plain_single = search(single);
+  EXPECT_GT(b.evaluated, plain_single.evaluated);
+  EXPECT_LT(translation_distance(plain_single.pose, b.pose), 1e-9);
 }
 
 TEST(CorrelativeMatcher, NoMatchInAnotherPlace) {
