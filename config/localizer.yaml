@@ -137,7 +137,7 @@ matching:
   consistency_translation_m: 0.2
   # ... and their headings by less than this; a match the others contradict is dropped [rad] ([0.0, 3.2])
   consistency_rotation_rad: 0.035
-  # no map frame centre this close to the scan centre: outside the map [m] ([0.1, 1000.0])
+  # no map frame centre this close to the scan centre: the scan is not matched; no map frame position this close to the predicted position: outside the map (lost) [m] ([0.1, 1000.0])
   max_centre_distance_m: 15.0
   # a match explaining less of the scan is not verified (the next frame is tried) ([0.0, 1.0])
   min_inlier_ratio: 0.3

@@ -51,7 +51,7 @@ void bind(ParamSet& p, const std::string& prefix, localization::MapMatcherConfig
   p.add(k + "consistency_rotation_rad", &c.consistency_rotation_rad, {0.0, 3.2}, "rad",
         "... and their headings by less than this; a match the others contradict is dropped");
   p.add(k + "max_centre_distance_m", &c.max_centre_distance_m, {0.1, 1000.0}, "m",
-        "no map frame centre this close to the scan centre: outside the map");
+        "no map frame centre this close to the scan centre: the scan is not matched; no map frame position this close to the predicted position: outside the map (lost)");
   p.add(k + "min_inlier_ratio", &c.min_inlier_ratio, {0.0, 1.0}, "",
         "a match explaining less of the scan is not verified (the next frame is tried)");
   p.add(k + "unobserved_sigma_m", &c.unobserved_sigma_m, {1e-3, 1e6}, "m",

@@ -15,6 +15,10 @@ FrameIndex::FrameIndex(const std::vector<MapFrame>& frames) {
   centres_.reserve(frames.size());
   for (const MapFrame& f : frames) centres_.push_back(scan_centre(f.scan, f.pose));
   tree_.build(centres_);
+  std::vector<Eigen::Vector2d> positions;
+  positions.reserve(frames.size());
+  for (const MapFrame& f : frames) positions.push_back(f.pose.translation());
+  positions_.build(positions);
 }
 
 std::vector<FrameCandidate> FrameIndex::nearest(const Eigen::Vector2d& centre, int count, double max_distance_m) const {
@@ -31,6 +35,10 @@ std::vector<FrameCandidate> FrameIndex::nearest(const Eigen::Vector2d& centre, i
   std::partial_sort(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(keep), out.end(), closer);
   out.resize(keep);
   return out;
+}
+
+bool FrameIndex::within(const Eigen::Vector2d& position, double max_distance_m) const {
+  return max_distance_m >= 0.0 && positions_.nearest(position, max_distance_m) >= 0;
 }
 
 }  // namespace umbra::localization

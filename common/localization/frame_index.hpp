@@ -34,10 +34,15 @@ class FrameIndex {
   /// At most `count` frames whose centre lies within max_distance_m of `centre`,
   /// nearest first (equal distances: lower index first). Empty: outside the map.
   std::vector<FrameCandidate> nearest(const Eigen::Vector2d& centre, int count, double max_distance_m) const;
+  /// Some frame's robot position lies within max_distance_m of `position`: the vehicle is
+  /// in the map (whatever one scan's centre says: a scan seeing mostly far points in one
+  /// direction has a centre far from every frame's).
+  bool within(const Eigen::Vector2d& position, double max_distance_m) const;
 
  private:
   std::vector<Eigen::Vector2d> centres_;
   registration::KdTree2D tree_;
+  registration::KdTree2D positions_;  ///< the frames' robot positions
 };
 
 }  // namespace umbra::localization

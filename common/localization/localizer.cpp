@@ -159,9 +159,9 @@ void Localizer::fuse(const MapMatch& m, double max_sigma_m, ScanResult* r) {
 
 void Localizer::track(double max_sigma_m, ScanResult* r) {
   const std::vector<FrameCandidate> candidates = matcher_->candidates(points_, r->predicted);
-  if (candidates.empty()) {
-    r->outside_map = true;
-    ++stats_.outside_map;
+  if (candidates.empty()) {  // not matched; outside the map only when the vehicle is
+    r->outside_map = !matcher_->in_map(r->predicted);
+    stats_.outside_map += r->outside_map;
     return;
   }
   fuse(matcher_->match(points_, candidates, matcher_->prior(r->predicted, ukf_.pose_covariance())), max_sigma_m, r);
@@ -281,7 +281,7 @@ void Localizer::search(ScanResult* r) {
   stats_.searches += a.searched;
   if (!a.recovered) {
     if (!r->outside_map) {
-      r->outside_map = matcher_->candidates(points_, r->predicted).empty();
+      r->outside_map = matcher_->candidates(points_, r->predicted).empty() && !matcher_->in_map(r->predicted);
       stats_.outside_map += r->outside_map;
     }
     return;

@@ -16,7 +16,8 @@
 // gives the scan's match instead (tracking_search.hpp); it is fused as any match.
 // Status per scan: `matched` (a verified match was fused), `odometry` (coasting, the
 // covariance growing), `lost` (no accepted match for lost_after_scans scans, the
-// position uncertainty above lost_sigma_m, or no map frame within reach). The position
+// position uncertainty above lost_sigma_m, or no map frame's position within reach of the
+// predicted one: a scan without a candidate frame is only not matched). The position
 // uncertainty of that test leaves out the directions the scan's fused match could not
 // constrain: in a tunnel the sigma along the axis grows with the distance, honestly,
 // while matching across it goes on; the search could not do better there.

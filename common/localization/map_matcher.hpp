@@ -45,7 +45,9 @@ struct MapMatcherConfig {
   /// Verified matches of one scan agree when their poses differ by less than this.
   double consistency_translation_m = 0.2;
   double consistency_rotation_rad = 0.035;
-  double max_centre_distance_m = 15.0;  ///< no frame centre this close: outside the map
+  /// No frame's scan centre this close to the scan's: no candidate (the scan is not
+  /// matched); no frame's position this close to the predicted one: outside the map.
+  double max_centre_distance_m = 15.0;
   double min_inlier_ratio = 0.3;   ///< a match explaining less of the scan is not verified
   /// A direction of a match's covariance with a 1-sigma above this is unconstrained
   /// (ICP reports registration::IcpConfig::unconstrained_sigma_m there): it is left out
@@ -98,6 +100,9 @@ class MapMatcher {
 
   /// Frames to try for `scan` at `predicted`, nearest scan centre first.
   std::vector<FrameCandidate> candidates(const ScanPoints& scan, const Pose2& predicted) const;
+  /// The predicted position is within max_centre_distance_m of some frame's position (no
+  /// candidate for one scan alone is no sign of having left the map).
+  bool in_map(const Pose2& predicted) const { return index_.within(predicted.translation(), config_.max_centre_distance_m); }
 
   /// The ICP prior for a prediction with covariance `predicted_covariance` (bounded).
   registration::IcpPrior prior(const Pose2& predicted, const Eigen::Matrix3d& predicted_covariance) const;

@@ -80,6 +80,18 @@ TEST(FrameIndex, NothingWithinTheLimitMeansOutsideTheMap) {
   EXPECT_TRUE(FrameIndex().nearest(Eigen::Vector2d(0.0, 0.0), 3, 15.0).empty());
 }
 
+TEST(FrameIndex, InTheMapByTheFramesPositionsNotByTheScanCentres) {
+  // A frame at the origin looking 10 m ahead: a query 12 m behind it is 22 m from its
+  // scan centre (no candidate) but 12 m from its position (in the map).
+  const std::vector<MapFrame> frames = {frame_with_points(0, Pose2(0, 0, 0), {{10, -1}, {10, 1}})};
+  const FrameIndex index(frames);
+  EXPECT_TRUE(index.nearest(Eigen::Vector2d(-12.0, 0.0), 3, 15.0).empty());
+  EXPECT_TRUE(index.within(Eigen::Vector2d(-12.0, 0.0), 15.0));
+  EXPECT_FALSE(index.within(Eigen::Vector2d(-16.0, 0.0), 15.0));
+  EXPECT_FALSE(index.within(Eigen::Vector2d(0.0, 0.0), -1.0));
+  EXPECT_FALSE(FrameIndex().within(Eigen::Vector2d(0.0, 0.0), 15.0));
+}
+
 TEST(FrameIndex, EqualDistancesRankByIndex) {
   std::vector<MapFrame> frames;
   const std::vector<Eigen::Vector2d> at = {{0, -3}, {3, 0}, {-3, 0}, {0, 3}};  // all exactly 3 m away
