@@ -281,7 +281,7 @@ void Localizer::search(ScanResult* r) {
   stats_.searches += a.searched;
   if (!a.recovered) {
     if (!r->outside_map) {
-      r->outside_map = matcher_->candidates(points_, r->predicted).empty() && !matcher_->in_map(r->predicted);
+      r->outside_map = !matcher_->in_map(r->predicted) && matcher_->candidates(points_, r->predicted).empty();
       stats_.outside_map += r->outside_map;
     }
     return;

@@ -92,10 +92,9 @@ class Search {
 
  private:
   void keep(const Candidate& c, const Candidate& best) {
-    const double top = std::max(best.score, c.score);
-    if (!(c.score > std::max(keep_floor_, keep_ratio_ * top))) return;
+    const double bar = std::max(keep_floor_, keep_ratio_ * std::max(best.score, c.score));
+    if (!(c.score > bar)) return;
     if (kept_.size() >= 2 * pruned_size_ + 64) {  // drop those the rising bar has passed
-      const double bar = std::max(keep_floor_, keep_ratio_ * top);
       kept_.erase(std::remove_if(kept_.begin(), kept_.end(), [bar](const Candidate& k) { return !(k.score > bar); }),
                   kept_.end());
       pruned_size_ = kept_.size();
