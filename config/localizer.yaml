@@ -131,7 +131,7 @@ icp:
 matching:
   # map frames tried per scan at most, nearest scan centre first [frames] ([1.0, 50.0])
   candidate_frames: 5
-  # verified matches (against different frames) combined per scan at most [frames] ([1.0, 50.0])
+  # verified matches (against different frames) combined per scan at most (a re-acquisition combines at least recovery.min_agreeing_frames) [frames] ([1.0, 50.0])
   fuse_frames: 2
   # verified matches of one scan agree when their positions differ by less than this ... [m] ([0.0, 100.0])
   consistency_translation_m: 0.2

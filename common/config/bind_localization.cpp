@@ -45,7 +45,7 @@ void bind(ParamSet& p, const std::string& prefix, localization::MapMatcherConfig
   p.add(k + "candidate_frames", &c.candidate_frames, {1, 50}, "frames",
         "map frames tried per scan at most, nearest scan centre first");
   p.add(k + "fuse_frames", &c.fuse_frames, {1, 50}, "frames",
-        "verified matches (against different frames) combined per scan at most");
+        "verified matches (against different frames) combined per scan at most (a re-acquisition combines at least recovery.min_agreeing_frames)");
   p.add(k + "consistency_translation_m", &c.consistency_translation_m, {0.0, 100.0}, "m",
         "verified matches of one scan agree when their positions differ by less than this ...");
   p.add(k + "consistency_rotation_rad", &c.consistency_rotation_rad, {0.0, 3.2}, "rad",

@@ -83,11 +83,11 @@ MapMatch MapMatcher::match_frame(int frame, const ScanPoints& scan, const regist
 
 MapMatch MapMatcher::match(const ScanPoints& scan, const std::vector<FrameCandidate>& candidates,
                            const registration::IcpPrior& prior) const {
-  return match(scan, candidates, prior, config_.min_inlier_ratio);
+  return match(scan, candidates, prior, config_.min_inlier_ratio, config_.fuse_frames);
 }
 
 MapMatch MapMatcher::match(const ScanPoints& scan, const std::vector<FrameCandidate>& candidates,
-                           const registration::IcpPrior& prior, double min_inlier_ratio) const {
+                           const registration::IcpPrior& prior, double min_inlier_ratio, int fuse_frames) const {
   MapMatch best;
   best.pose = prior.guess;
   if (scan.empty()) return best;
@@ -98,7 +98,7 @@ MapMatch MapMatcher::match(const ScanPoints& scan, const std::vector<FrameCandid
     ++tried;
     if (m.verified) {
       verified.push_back(std::move(m));
-      if (static_cast<int>(verified.size()) >= config_.fuse_frames) break;
+      if (static_cast<int>(verified.size()) >= fuse_frames) break;
     } else if (!best.attempted || m.icp.inlier_ratio > best.icp.inlier_ratio) {
       best = std::move(m);
     }

@@ -114,9 +114,10 @@ class MapMatcher {
   MapMatch match(const ScanPoints& scan, const Pose2& predicted, const Eigen::Matrix3d& predicted_covariance) const;
   MapMatch match(const ScanPoints& scan, const std::vector<FrameCandidate>& candidates,
                  const registration::IcpPrior& prior) const;
-  /// The same with another verification threshold (the recovery's, stricter).
+  /// The same with another verification threshold and number of matches to combine (the
+  /// recovery's: stricter, and as many agreeing frames as it needs).
   MapMatch match(const ScanPoints& scan, const std::vector<FrameCandidate>& candidates,
-                 const registration::IcpPrior& prior, double min_inlier_ratio) const;
+                 const registration::IcpPrior& prior, double min_inlier_ratio, int fuse_frames) const;
 
   /// One ICP against one frame; `prior.guess` is the predicted pose in the map frame.
   /// `min_inlier_ratio` decides `verified`.

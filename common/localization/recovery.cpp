@@ -61,7 +61,8 @@ MapMatch verify_hit(const MapMatcher& matcher, const ScanPoints& scan, const Pos
 MapMatch verify_hit(const MapMatcher& matcher, const ScanPoints& scan, const registration::IcpPrior& prior,
                     const RecoveryConfig& c, bool* recovered, bool bounded_covariance) {
   const std::vector<FrameCandidate> candidates = matcher.candidates(scan, prior.guess);
-  MapMatch m = matcher.match(scan, candidates, prior, c.min_inlier_ratio);
+  MapMatch m = matcher.match(scan, candidates, prior, c.min_inlier_ratio,
+                             std::max(matcher.config().fuse_frames, c.min_agreeing_frames));
   const int needed = std::min<int>(c.min_agreeing_frames, static_cast<int>(candidates.size()));
   *recovered = m.verified && m.frames_fused >= needed && !m.icp.degenerate && (!bounded_covariance || constrained(m, c));
   return m;

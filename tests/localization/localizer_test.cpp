@@ -117,6 +117,33 @@ TEST_F(LocalizerWorld, KidnappedStartIsMatchedWithin20Scans) {
   }
 }
 
+// One match per scan while tracking (matching.fuse_frames 1) still lets the recovery
+// combine the agreeing frames it needs (recovery.min_agreeing_frames): before, the matcher
+// stopped at one and no start or re-acquisition was ever confirmed.
+TEST_F(LocalizerWorld, KidnappedStartIsMatchedWithOneMatchPerScan) {
+  const SimDrive d = loctest::make_drive(*world_, loctest::polyline_path(loctest::loop_corners(0.6), 0.6), 13);
+  LocalizerConfig config;
+  config.matcher.fuse_frames = 1;
+  ASSERT_GE(config.recovery.min_agreeing_frames, 2);
+  for (int dir = 0; dir < 8; dir += 3) {
+    const double a = kPi / 4 * dir;
+    const Pose2 start(d.truth[0].x + 5 * std::cos(a), d.truth[0].y + 5 * std::sin(a),
+                      wrap_angle(d.truth[0].heading + deg_to_rad(30.0)));
+    Localizer loc(*map_, config);
+    loc.initialize(start, initial_covariance(InitialPoseConfig{}), d.odometry[0]);
+    const Run r = run(loc, d);
+    ASSERT_GE(r.first_matched, 0) << "direction " << dir;
+    EXPECT_LE(r.first_matched, 20) << "direction " << dir;
+    EXPECT_LT(r.max_error_after_first_match, 0.3) << "direction " << dir;
+    EXPECT_GT(r.matched, static_cast<int>(0.9 * d.scans.size())) << "direction " << dir;
+    // Two agreeing frames confirmed the start; tracking combined one.
+    int combined = 0;
+    for (const ScanResult& s : r.results) combined += s.frames_fused >= 2;
+    EXPECT_GE(combined, 1) << "direction " << dir;
+    EXPECT_LT(combined, 10) << "direction " << dir;
+  }
+}
+
 TEST_F(LocalizerWorld, UnmappedStartCoastsAndReacquiresOnEnteringTheMap) {
   // From 45 m west of the loop along the entry street, then once round the loop.
   std::vector<Eigen::Vector2d> corners = {{-45.0, 0.3}, {0.3, 0.3}};
