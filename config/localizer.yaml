@@ -321,6 +321,13 @@ map_wide:
   max_candidates_per_scan: 12000
   # matchable scans that must confirm a map-wide hit beyond recovery.max_translation_m of the prediction (fusion.confirm_scans for others) [scans] ([1.0, 10000.0])
   confirm_scans: 10
+  # share of the centres taken by their look (the not yet searched centre whose map frames' ranges look most like the scan's) instead of ring by ring (0: rings only) ([0.0, 1.0])
+  place_share: 0.5
+  place:
+    # a look counts the points' ranges from this ... [m] ([0.0, 1000.0])
+    min_range_m: 0.5
+    # ... to this, in 16 log-spaced bins [m] ([0.01, 10000.0])
+    max_range_m: 80.0
 
 tracking_search:
   # where tracking ICP does not verify, search the prediction's uncertainty and refine by ICP (true | false)

@@ -134,6 +134,10 @@ void bind(ParamSet& p, const std::string& prefix, localization::MapWideConfig& c
         "one scan's piece scores at most about this many top-level candidates (a part that needs more is sliced)");
   p.add(k + "confirm_scans", &c.confirm_scans, {1, 10000}, "scans",
         "matchable scans that must confirm a map-wide hit beyond recovery.max_translation_m of the prediction (fusion.confirm_scans for others)");
+  p.add(k + "place_share", &c.place_share, {0.0, 1.0}, "",
+        "share of the centres taken by their look (the not yet searched centre whose map frames' ranges look most like the scan's) instead of ring by ring (0: rings only)");
+  p.add(k + "place.min_range_m", &c.place.min_range_m, {0.0, 1000.0}, "m", "a look counts the points' ranges from this ...");
+  p.add(k + "place.max_range_m", &c.place.max_range_m, {0.01, 10000.0}, "m", "... to this, in 16 log-spaced bins");
 }
 
 void bind(ParamSet& p, const std::string& prefix, localization::TrackingSearchConfig& c) {

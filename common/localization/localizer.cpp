@@ -18,12 +18,24 @@ const char* to_string(LocalizationStatus status) {
   return "lost";
 }
 
+namespace {
+
+MapWideSearch make_map_wide(const Map& map, const LocalizerConfig& config) {
+  const MapWideConfig& c = config.map_wide;
+  std::vector<Eigen::Vector2d> centres = map_wide_centres(map, c.centre_spacing_m);
+  std::vector<std::vector<PlaceDescriptor>> looks;
+  if (c.after_widest_rounds > 0 && c.place_share > 0.0) looks = centre_looks(map, centres, c.window_m, c.place);
+  return MapWideSearch(c, config.recovery, std::move(centres), std::move(looks));
+}
+
+}  // namespace
+
 Localizer::Localizer(const Map& map, const LocalizerConfig& config)
     : config_(config),
       matcher_(std::make_unique<MapMatcher>(map, config.matcher)),
       cloud_(map, config.recovery.cloud_cell_m),
       recovery_(config.recovery),
-      map_wide_(config.map_wide, config.recovery, map_wide_centres(map, config.map_wide.centre_spacing_m)),
+      map_wide_(make_map_wide(map, config)),
       heading_search_(config.heading_search, config.recovery),
       mounting_(map.mounting),
       ukf_(config.ukf, config.calibration, config.matcher.unobserved_sigma_m),

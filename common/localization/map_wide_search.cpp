@@ -33,6 +33,19 @@ std::vector<Eigen::Vector2d> map_wide_centres(const Map& map, double spacing_m) 
   return kept;
 }
 
+std::vector<std::vector<PlaceDescriptor>> centre_looks(const Map& map, const std::vector<Eigen::Vector2d>& centres,
+                                                       double half_width_m, const PlaceDescriptorConfig& config) {
+  std::vector<PlaceDescriptor> frame_looks;
+  frame_looks.reserve(map.frames.size());
+  for (const MapFrame& f : map.frames) frame_looks.push_back(place_descriptor(f.scan, config));
+  std::vector<std::vector<PlaceDescriptor>> out(centres.size());
+  for (std::size_t c = 0; c < centres.size(); ++c)
+    for (std::size_t i = 0; i < map.frames.size(); ++i)
+      if ((map.frames[i].pose.translation() - centres[c]).cwiseAbs().maxCoeff() <= half_width_m)
+        out[c].push_back(frame_looks[i]);
+  return out;
+}
+
 namespace {
 
 // The heading search of one centre: a window of ±window_m (plus the lever arm of the
@@ -59,14 +72,72 @@ RecoveryConfig centre_recovery(const MapWideConfig& c, RecoveryConfig recovery) 
 }  // namespace
 
 MapWideSearch::MapWideSearch(const MapWideConfig& config, const RecoveryConfig& recovery,
-                             std::vector<Eigen::Vector2d> centres)
-    : config_(config), search_(centre_search(config, recovery), centre_recovery(config, recovery)), centres_(std::move(centres)) {}
+                             std::vector<Eigen::Vector2d> centres, std::vector<std::vector<PlaceDescriptor>> looks)
+    : config_(config),
+      search_(centre_search(config, recovery), centre_recovery(config, recovery)),
+      centres_(std::move(centres)),
+      looks_(std::move(looks)),
+      searched_(centres_.size(), 0) {
+  if (looks_.size() != centres_.size()) looks_.clear();
+}
 
 void MapWideSearch::reset() {
   queue_.clear();
   at_ = 0;
   in_centre_ = false;
   ring_ = 0;
+  std::fill(searched_.begin(), searched_.end(), 0);
+  searched_count_ = 0;
+  turns_ = 0;
+}
+
+void MapWideSearch::mark_searched(std::size_t centre) {
+  if (searched_[centre]) return;
+  searched_[centre] = 1;
+  if (++searched_count_ < centres_.size()) return;
+  std::fill(searched_.begin(), searched_.end(), 0);  // every centre searched once: again
+  searched_count_ = 0;
+}
+
+std::size_t MapWideSearch::best_looking(const ScanPoints& scan) const {
+  const PlaceDescriptor look = place_descriptor(scan, config_.place);
+  std::size_t best = centres_.size();
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (std::size_t c = 0; c < centres_.size(); ++c) {
+    if (searched_[c]) continue;
+    for (const PlaceDescriptor& l : looks_[c]) {
+      const double d = place_distance(look, l);
+      if (d < best_distance) best_distance = d, best = c;
+    }
+  }
+  return best;
+}
+
+std::size_t MapWideSearch::next_in_rings(const Eigen::Vector2d& from) {
+  // Each pass takes one queue entry; every centre is in some ring and one is not yet searched.
+  const bool by_look = !looks_.empty() && config_.place_share > 0.0;
+  for (std::size_t guard = 0; guard < 2 * centres_.size() + 2; ++guard) {
+    if (at_ >= queue_.size()) begin_ring(from);
+    const std::size_t c = queue_[at_];
+    centre_ring_ = ring_;
+    if (++at_ >= queue_.size()) ring_ = last_ring_ ? 0 : ring_ + 1;  // the ring taken: the next one
+    if (!searched_[c] || !by_look) return c;  // rings only: as they come
+  }
+  return queue_.empty() ? 0 : queue_.front();
+}
+
+std::size_t MapWideSearch::next_centre(const ScanPoints& scan, const Eigen::Vector2d& from) {
+  const double share = looks_.empty() ? 0.0 : std::clamp(config_.place_share, 0.0, 1.0);
+  const bool place_turn = std::floor(static_cast<double>(turns_ + 1) * share) > std::floor(static_cast<double>(turns_) * share);
+  ++turns_;
+  if (place_turn) {
+    const std::size_t c = best_looking(scan);
+    if (c < centres_.size()) {
+      centre_ring_ = -1;
+      return c;
+    }
+  }
+  return next_in_rings(from);
 }
 
 bool MapWideSearch::queue_between(const Eigen::Vector2d& from, double inner_m, double outer_m) {
@@ -101,7 +172,7 @@ void MapWideSearch::begin_ring(const Eigen::Vector2d& from) {
 }
 
 void MapWideSearch::begin_centre(const Pose2& predicted) {
-  search_.set_anchor(centres_[queue_[at_]], config_.window_m, predicted);
+  search_.set_anchor(centres_[centre_], config_.window_m, predicted);
   search_.restart();
   search_.set_heading_guess(0.0);  // the predicted heading's part first
   in_centre_ = true;
@@ -112,15 +183,15 @@ MapWideStep MapWideSearch::step(const MapMatcher& matcher, const MapCloud& cloud
   MapWideStep out;
   if (centres_.empty() || scan.empty()) return out;
   if (!in_centre_) {
-    if (at_ >= queue_.size()) begin_ring(predicted.translation());
+    centre_ = next_centre(scan, predicted.translation());
     begin_centre(predicted);
   }
-  out.centre = static_cast<int>(queue_[at_]);
-  out.ring = ring_;
+  out.centre = static_cast<int>(centre_);
+  out.ring = centre_ring_;
   out.piece = search_.step(matcher, cloud, grid, scan, predicted);
   if (!search_.swept()) return out;
   in_centre_ = false;
-  if (++at_ >= queue_.size()) ring_ = last_ring_ ? 0 : ring_ + 1;  // the ring swept: the next one
+  mark_searched(centre_);
   return out;
 }
 

@@ -16,13 +16,17 @@
 // scores (best first), so a searching scan costs at most about what one piece costs. A
 // hit is verified with the recovery's tests and its covariance bound; one beyond the
 // recovery's window about the prediction is confirmed on a longer probation
-// (confirm_scans).
+// (confirm_scans). A share of the centres (place_share) is taken instead by the place's
+// look (place_descriptor.hpp): the centre not yet searched whose map frames look most like
+// the current scan; the rings skip the centres searched so, and every centre is searched
+// once before any is searched again.
 #include <Eigen/Core>
 #include <cstddef>
 #include <vector>
 
 #include "core/map.hpp"
 #include "localization/heading_search.hpp"
+#include "localization/place_descriptor.hpp"
 
 namespace umbra::localization {
 
@@ -55,6 +59,12 @@ struct MapWideConfig {
   /// fusion's confirm_scans): over the whole map, places that look alike (a corridor's
   /// repeated doors) are many more than near the prediction.
   int confirm_scans = 10;
+  /// The share of the centres taken by their look (the best-looking centre not yet
+  /// searched, by the scan at hand) instead of ring by ring (0: rings only). On
+  /// freiburg-campus the centre about the truth is among the 5 % best-looking of 239 for
+  /// 87 % of the scans (the -loc drive against its map's frames).
+  double place_share = 0.5;
+  PlaceDescriptorConfig place;
 };
 
 /// The map frames' positions thinned greedily (in frame order) so that every position is
@@ -62,15 +72,22 @@ struct MapWideConfig {
 /// on both axes.
 std::vector<Eigen::Vector2d> map_wide_centres(const Map& map, double spacing_m);
 
+/// Each centre's looks: those of the map frames within half_width_m of it on each axis
+/// (the places a vehicle in its window may see).
+std::vector<std::vector<PlaceDescriptor>> centre_looks(const Map& map, const std::vector<Eigen::Vector2d>& centres,
+                                                       double half_width_m, const PlaceDescriptorConfig& config);
+
 struct MapWideStep {
   HeadingSearchStep piece;  ///< the heading search's step at the current centre
   int centre = -1;          ///< index into centres() (-1: no centre, an empty map)
-  int ring = 0;
+  int ring = 0;             ///< the centre's ring (-1: taken by its look)
 };
 
 class MapWideSearch {
  public:
-  MapWideSearch(const MapWideConfig& config, const RecoveryConfig& recovery, std::vector<Eigen::Vector2d> centres);
+  /// `looks`: each centre's (centre_looks()); empty: rings only.
+  MapWideSearch(const MapWideConfig& config, const RecoveryConfig& recovery, std::vector<Eigen::Vector2d> centres,
+                std::vector<std::vector<PlaceDescriptor>> looks = {});
   bool enabled() const { return config_.after_widest_rounds > 0 && !centres_.empty(); }
   /// Back to the first ring; no centre in progress.
   void reset();
@@ -86,16 +103,29 @@ class MapWideSearch {
   bool queue_between(const Eigen::Vector2d& from, double inner_m, double outer_m);
   void begin_ring(const Eigen::Vector2d& from);
   void begin_centre(const Pose2& predicted);
+  /// The next centre to search: by its look on place turns, else the rings' next one not
+  /// yet searched.
+  std::size_t next_centre(const ScanPoints& scan, const Eigen::Vector2d& from);
+  std::size_t next_in_rings(const Eigen::Vector2d& from);
+  /// The centre not yet searched that looks most like `scan` (centres_.size(): none).
+  std::size_t best_looking(const ScanPoints& scan) const;
+  void mark_searched(std::size_t centre);
 
   MapWideConfig config_;
   HeadingSearch search_;
   std::vector<Eigen::Vector2d> centres_;
   double farthest_ring_m_ = 0.0;
+  std::vector<std::vector<PlaceDescriptor>> looks_;
   std::vector<std::size_t> queue_;  ///< the current ring's centres, nearest first
-  std::size_t at_ = 0;              ///< the queue's centre being swept
+  std::size_t at_ = 0;              ///< the queue's next centre
   bool in_centre_ = false;
+  std::size_t centre_ = 0;  ///< the centre being swept
+  int centre_ring_ = 0;     ///< its ring (-1: taken by its look)
   int ring_ = 0;
   bool last_ring_ = false;  ///< the current ring holds the farthest centre
+  std::vector<char> searched_;  ///< centres searched since every centre last was
+  std::size_t searched_count_ = 0;
+  long turns_ = 0;  ///< centres begun (place turns are a share of them)
 };
 
 }  // namespace umbra::localization

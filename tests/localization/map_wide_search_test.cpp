@@ -4,6 +4,7 @@
 // confirmed on probation before the status says matched.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -50,6 +51,85 @@ TEST(MapWideCentres, EveryFrameIsWithinTheSpacingOfACentreAndNoTwoCentresAreClos
     for (std::size_t j = i + 1; j < c.size(); ++j) EXPECT_GE((c[i] - c[j]).cwiseAbs().maxCoeff(), s) << i << " " << j;
   EXPECT_LT(c.size(), positions.size() / 2);
   EXPECT_TRUE(map_wide_centres(Map{}, s).empty());
+}
+
+// Frames 10 m apart along x (each its own centre, its window holding no other frame), the
+// scan of frame k a ring of points 1 + k m away: the frames look alike only to themselves.
+Map ring_frames(int n) {
+  Map m;
+  for (int k = 0; k < n; ++k) {
+    MapFrame f;
+    f.id = static_cast<std::uint32_t>(k);
+    f.pose = Pose2(10.0 * k, 0.0, 0.0);
+    for (int j = 0; j < 90; ++j) {
+      const Eigen::Vector2d u(std::cos(0.07 * j), std::sin(0.07 * j));
+      f.scan.points.push_back((1.0 + k) * u);
+      f.scan.normals.push_back(-u);
+    }
+    m.frames.push_back(f);
+  }
+  return m;
+}
+
+// The centres the search begins, in order, until `count` have begun (a centre begun again
+// right after itself would count once; with these looks it is not).
+std::vector<MapWideStep> centres_begun(const Map& map, const MapWideConfig& config, const ScanPoints& scan,
+                                       const Pose2& predicted, std::size_t count) {
+  const LocalizerConfig lc;
+  MapMatcher matcher(map, lc.matcher);
+  MapCloud cloud(map, lc.recovery.cloud_cell_m);
+  SearchGrid grid;
+  std::vector<Eigen::Vector2d> centres = map_wide_centres(map, config.centre_spacing_m);
+  std::vector<std::vector<PlaceDescriptor>> looks = centre_looks(map, centres, config.window_m, config.place);
+  MapWideSearch search(config, lc.recovery, std::move(centres), std::move(looks));
+  std::vector<MapWideStep> out;
+  for (int guard = 0; guard < 10000 && out.size() < count; ++guard) {
+    const MapWideStep s = search.step(matcher, cloud, &grid, scan, predicted);
+    if (out.empty() || s.centre != out.back().centre) out.push_back(s);
+  }
+  return out;
+}
+
+TEST(MapWideOrder, TheBestLookingCentreFirstAndEveryCentreOnceBeforeAnyAgain) {
+  const Map map = ring_frames(6);
+  const ScanPoints scan = ring_frames(6).frames[3].scan;  // looks like frame 3 (at x = 30 m)
+  const Pose2 predicted(0.0, 0.0, 0.0);                   // ... while the prediction is at frame 0
+  MapWideConfig by_look;
+  by_look.place_share = 1.0;
+  const std::vector<MapWideStep> a = centres_begun(map, by_look, scan, predicted, 12);
+  ASSERT_EQ(a.size(), 12u);
+  EXPECT_EQ(a[0].centre, 3);
+  EXPECT_EQ(a[0].ring, -1);
+  EXPECT_TRUE(a[1].centre == 2 || a[1].centre == 4) << a[1].centre;  // the next looks: 3 or 5 m rings
+  std::vector<int> first(6), second(6);
+  for (int k = 0; k < 6; ++k) first[k] = a[k].centre, second[k] = a[k + 6].centre;
+  std::sort(first.begin(), first.end());
+  std::sort(second.begin(), second.end());
+  EXPECT_EQ(first, (std::vector<int>{0, 1, 2, 3, 4, 5}));
+  EXPECT_EQ(second, (std::vector<int>{0, 1, 2, 3, 4, 5}));
+
+  // Half the turns by look, half ring by ring (nearest the prediction first), neither taking
+  // a centre the other has searched.
+  MapWideConfig half;
+  half.place_share = 0.5;
+  const std::vector<MapWideStep> b = centres_begun(map, half, scan, predicted, 6);
+  ASSERT_EQ(b.size(), 6u);
+  EXPECT_EQ(b[0].centre, 0);
+  EXPECT_GE(b[0].ring, 0);
+  EXPECT_EQ(b[1].centre, 3);
+  EXPECT_EQ(b[1].ring, -1);
+  EXPECT_EQ(b[2].centre, 1);
+  std::vector<int> all;
+  for (const MapWideStep& s : b) all.push_back(s.centre);
+  std::sort(all.begin(), all.end());
+  EXPECT_EQ(all, (std::vector<int>{0, 1, 2, 3, 4, 5}));
+
+  // Rings only: nearest the prediction first.
+  MapWideConfig rings;
+  rings.place_share = 0.0;
+  const std::vector<MapWideStep> c = centres_begun(map, rings, scan, predicted, 6);
+  ASSERT_EQ(c.size(), 6u);
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(c[static_cast<std::size_t>(k)].centre, k) << k;
 }
 
 // A loop without symmetry. (The fixture's loop world is close to symmetric under a half
@@ -155,6 +235,7 @@ TEST_F(MapWideWorld, RingsTooThinToReachTheMapStillSearchEveryCentre) {
   LocalizerConfig c;
   c.map_wide.first_ring_m = 0.1;
   c.map_wide.ring_growth = 1.01;
+  c.map_wide.place_share = 0.0;  // the rings alone
   const Run r = run({30.0, 0.0}, c);
   EXPECT_GT(r.stats.map_wide_searches, 0u);
   EXPECT_GE(r.stats.map_wide_recoveries, 1u);
