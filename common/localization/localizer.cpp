@@ -23,7 +23,7 @@ namespace {
 MapWideSearch make_map_wide(const Map& map, const LocalizerConfig& config) {
   const MapWideConfig& c = config.map_wide;
   std::vector<Eigen::Vector2d> centres = map_wide_centres(map, c.centre_spacing_m);
-  std::vector<std::vector<PlaceDescriptor>> looks;
+  CentreLooks looks;
   if (c.after_widest_rounds > 0 && c.place_share > 0.0) looks = centre_looks(map, centres, c.window_m, c.place);
   return MapWideSearch(c, config.recovery, std::move(centres), std::move(looks));
 }

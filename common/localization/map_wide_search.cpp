@@ -33,16 +33,16 @@ std::vector<Eigen::Vector2d> map_wide_centres(const Map& map, double spacing_m) 
   return kept;
 }
 
-std::vector<std::vector<PlaceDescriptor>> centre_looks(const Map& map, const std::vector<Eigen::Vector2d>& centres,
-                                                       double half_width_m, const PlaceDescriptorConfig& config) {
-  std::vector<PlaceDescriptor> frame_looks;
-  frame_looks.reserve(map.frames.size());
-  for (const MapFrame& f : map.frames) frame_looks.push_back(place_descriptor(f.scan, config));
-  std::vector<std::vector<PlaceDescriptor>> out(centres.size());
+CentreLooks centre_looks(const Map& map, const std::vector<Eigen::Vector2d>& centres, double half_width_m,
+                         const PlaceDescriptorConfig& config) {
+  CentreLooks out;
+  out.frames.reserve(map.frames.size());
+  for (const MapFrame& f : map.frames) out.frames.push_back(place_descriptor(f.scan, config));
+  out.of_centre.resize(centres.size());
   for (std::size_t c = 0; c < centres.size(); ++c)
     for (std::size_t i = 0; i < map.frames.size(); ++i)
       if ((map.frames[i].pose.translation() - centres[c]).cwiseAbs().maxCoeff() <= half_width_m)
-        out[c].push_back(frame_looks[i]);
+        out.of_centre[c].push_back(static_cast<std::uint32_t>(i));
   return out;
 }
 
@@ -72,13 +72,15 @@ RecoveryConfig centre_recovery(const MapWideConfig& c, RecoveryConfig recovery) 
 }  // namespace
 
 MapWideSearch::MapWideSearch(const MapWideConfig& config, const RecoveryConfig& recovery,
-                             std::vector<Eigen::Vector2d> centres, std::vector<std::vector<PlaceDescriptor>> looks)
+                             std::vector<Eigen::Vector2d> centres, CentreLooks looks)
     : config_(config),
       search_(centre_search(config, recovery), centre_recovery(config, recovery)),
       centres_(std::move(centres)),
       looks_(std::move(looks)),
       searched_(centres_.size(), 0) {
-  if (looks_.size() != centres_.size()) looks_.clear();
+  by_look_ = config_.place_share > 0.0 && !centres_.empty() && looks_.of_centre.size() == centres_.size();
+  for (const auto& frames : looks_.of_centre)
+    for (std::uint32_t i : frames) by_look_ = by_look_ && i < looks_.frames.size();
 }
 
 void MapWideSearch::reset() {
@@ -105,8 +107,8 @@ std::size_t MapWideSearch::best_looking(const ScanPoints& scan) const {
   double best_distance = std::numeric_limits<double>::infinity();
   for (std::size_t c = 0; c < centres_.size(); ++c) {
     if (searched_[c]) continue;
-    for (const PlaceDescriptor& l : looks_[c]) {
-      const double d = place_distance(look, l);
+    for (std::uint32_t i : looks_.of_centre[c]) {
+      const double d = place_distance(look, looks_.frames[i]);
       if (d < best_distance) best_distance = d, best = c;
     }
   }
@@ -115,19 +117,18 @@ std::size_t MapWideSearch::best_looking(const ScanPoints& scan) const {
 
 std::size_t MapWideSearch::next_in_rings(const Eigen::Vector2d& from) {
   // Each pass takes one queue entry; every centre is in some ring and one is not yet searched.
-  const bool by_look = !looks_.empty() && config_.place_share > 0.0;
   for (std::size_t guard = 0; guard < 2 * centres_.size() + 2; ++guard) {
     if (at_ >= queue_.size()) begin_ring(from);
     const std::size_t c = queue_[at_];
     centre_ring_ = ring_;
     if (++at_ >= queue_.size()) ring_ = last_ring_ ? 0 : ring_ + 1;  // the ring taken: the next one
-    if (!searched_[c] || !by_look) return c;  // rings only: as they come
+    if (!searched_[c] || !by_look_) return c;  // rings only: as they come
   }
   return queue_.empty() ? 0 : queue_.front();
 }
 
 std::size_t MapWideSearch::next_centre(const ScanPoints& scan, const Eigen::Vector2d& from) {
-  const double share = looks_.empty() ? 0.0 : std::clamp(config_.place_share, 0.0, 1.0);
+  const double share = by_look_ ? std::clamp(config_.place_share, 0.0, 1.0) : 0.0;
   const bool place_turn = std::floor(static_cast<double>(turns_ + 1) * share) > std::floor(static_cast<double>(turns_) * share);
   ++turns_;
   if (place_turn) {

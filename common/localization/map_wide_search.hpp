@@ -22,6 +22,7 @@
 // once before any is searched again.
 #include <Eigen/Core>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "core/map.hpp"
@@ -72,10 +73,14 @@ struct MapWideConfig {
 /// on both axes.
 std::vector<Eigen::Vector2d> map_wide_centres(const Map& map, double spacing_m);
 
-/// Each centre's looks: those of the map frames within half_width_m of it on each axis
-/// (the places a vehicle in its window may see).
-std::vector<std::vector<PlaceDescriptor>> centre_looks(const Map& map, const std::vector<Eigen::Vector2d>& centres,
-                                                       double half_width_m, const PlaceDescriptorConfig& config);
+/// The map frames' looks, and for each centre the frames within half_width_m of it on each
+/// axis (the places a vehicle in its window may see).
+struct CentreLooks {
+  std::vector<PlaceDescriptor> frames;               ///< one per map frame
+  std::vector<std::vector<std::uint32_t>> of_centre;  ///< indices into frames, per centre
+};
+CentreLooks centre_looks(const Map& map, const std::vector<Eigen::Vector2d>& centres, double half_width_m,
+                         const PlaceDescriptorConfig& config);
 
 struct MapWideStep {
   HeadingSearchStep piece;  ///< the heading search's step at the current centre
@@ -85,9 +90,9 @@ struct MapWideStep {
 
 class MapWideSearch {
  public:
-  /// `looks`: each centre's (centre_looks()); empty: rings only.
+  /// `looks`: the centres' (centre_looks()); none: rings only.
   MapWideSearch(const MapWideConfig& config, const RecoveryConfig& recovery, std::vector<Eigen::Vector2d> centres,
-                std::vector<std::vector<PlaceDescriptor>> looks = {});
+                CentreLooks looks = {});
   bool enabled() const { return config_.after_widest_rounds > 0 && !centres_.empty(); }
   /// Back to the first ring; no centre in progress.
   void reset();
@@ -115,7 +120,8 @@ class MapWideSearch {
   HeadingSearch search_;
   std::vector<Eigen::Vector2d> centres_;
   double farthest_ring_m_ = 0.0;
-  std::vector<std::vector<PlaceDescriptor>> looks_;
+  CentreLooks looks_;
+  bool by_look_ = false;  ///< looks for every centre and a place share above 0
   std::vector<std::size_t> queue_;  ///< the current ring's centres, nearest first
   std::size_t at_ = 0;              ///< the queue's next centre
   bool in_centre_ = false;

@@ -53,6 +53,25 @@ TEST(MapWideCentres, EveryFrameIsWithinTheSpacingOfACentreAndNoTwoCentresAreClos
   EXPECT_TRUE(map_wide_centres(Map{}, s).empty());
 }
 
+TEST(MapWideCentres, EachCentreHoldsTheLooksOfTheFramesInItsWindow) {
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> u(-30.0, 30.0);
+  std::vector<Eigen::Vector2d> positions;
+  for (int k = 0; k < 200; ++k) positions.emplace_back(u(rng), u(rng));
+  const Map map = frames_at(positions);
+  const std::vector<Eigen::Vector2d> centres = map_wide_centres(map, 4.0);
+  const CentreLooks looks = centre_looks(map, centres, 6.0, PlaceDescriptorConfig{});
+  ASSERT_EQ(looks.frames.size(), positions.size());
+  ASSERT_EQ(looks.of_centre.size(), centres.size());
+  for (std::size_t c = 0; c < centres.size(); ++c) {  // brute force: the frames within 6 m on each axis
+    std::vector<std::uint32_t> expected;
+    for (std::size_t i = 0; i < positions.size(); ++i)
+      if ((positions[i] - centres[c]).cwiseAbs().maxCoeff() <= 6.0) expected.push_back(static_cast<std::uint32_t>(i));
+    EXPECT_EQ(looks.of_centre[c], expected) << c;
+    EXPECT_FALSE(expected.empty()) << c;  // a centre is a frame's position
+  }
+}
+
 // Frames 10 m apart along x (each its own centre, its window holding no other frame), the
 // scan of frame k a ring of points 1 + k m away: the frames look alike only to themselves.
 Map ring_frames(int n) {
@@ -80,7 +99,7 @@ std::vector<MapWideStep> centres_begun(const Map& map, const MapWideConfig& conf
   MapCloud cloud(map, lc.recovery.cloud_cell_m);
   SearchGrid grid;
   std::vector<Eigen::Vector2d> centres = map_wide_centres(map, config.centre_spacing_m);
-  std::vector<std::vector<PlaceDescriptor>> looks = centre_looks(map, centres, config.window_m, config.place);
+  CentreLooks looks = centre_looks(map, centres, config.window_m, config.place);
   MapWideSearch search(config, lc.recovery, std::move(centres), std::move(looks));
   std::vector<MapWideStep> out;
   for (int guard = 0; guard < 10000 && out.size() < count; ++guard) {
