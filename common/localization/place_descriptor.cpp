@@ -7,14 +7,16 @@ namespace umbra::localization {
 
 PlaceDescriptor place_descriptor(const ScanPoints& scan, const PlaceDescriptorConfig& config) {
   PlaceDescriptor out{};
-  const double lo = std::log(std::max(config.min_range_m, 1e-6));
-  const double hi = std::log(std::max(config.max_range_m, config.min_range_m * (1.0 + 1e-9) + 1e-9));
+  const double nearest = std::max(config.min_range_m, 1e-6);  // log-spaced bins begin above 0
+  if (!(config.max_range_m > nearest)) return out;
+  const double lo = std::log(nearest);
+  const double bins_per_log = kPlaceBins / (std::log(config.max_range_m) - lo);
   std::array<int, kPlaceBins> counts{};
   int total = 0;
   for (const Eigen::Vector2d& p : scan.points) {
     const double r = p.norm();
-    if (!(r >= config.min_range_m) || !(r < config.max_range_m)) continue;
-    const int bin = static_cast<int>((std::log(r) - lo) / (hi - lo) * kPlaceBins);
+    if (!(r >= nearest) || !(r < config.max_range_m)) continue;
+    const int bin = static_cast<int>((std::log(r) - lo) * bins_per_log);
     ++counts[static_cast<std::size_t>(std::clamp(bin, 0, kPlaceBins - 1))];
     ++total;
   }

@@ -56,6 +56,23 @@ TEST(PlaceDescriptor, AScanWithNothingInRangeHasNoShares) {
   const PlaceDescriptor d = place_descriptor(ring_scan({0.1, 0.2, 90.0}), PlaceDescriptorConfig{});
   for (float v : d) EXPECT_EQ(v, 0.0f);
   EXPECT_NEAR(place_distance(d, place_descriptor(ScanPoints{}, {})), 0.0, 1e-12);
+  // No range between the bounds (max below min): no shares, whatever the points.
+  PlaceDescriptorConfig inverted;
+  inverted.min_range_m = 10.0, inverted.max_range_m = 5.0;
+  for (float v : place_descriptor(ring_scan({1.0, 7.0, 20.0}), inverted)) EXPECT_EQ(v, 0.0f);
+}
+
+TEST(PlaceDescriptor, FromZeroRangeAPointAtTheLaserIsLeftOut) {
+  // min_range_m 0 (the configuration allows it): a point at the laser's origin has no log
+  // range (before, its bin was the cast of minus infinity).
+  PlaceDescriptorConfig c;
+  c.min_range_m = 0.0;
+  ScanPoints s = ring_scan({40.0});
+  s.points.emplace_back(0.0, 0.0);
+  s.normals.emplace_back(1.0, 0.0);
+  const PlaceDescriptor d = place_descriptor(s, c);
+  EXPECT_NEAR(d[kPlaceBins - 2], 0.0, 1e-6);  // only the 40 m point counts, in the last bin
+  EXPECT_NEAR(d[kPlaceBins - 1], 1.0, 1e-6);
 }
 
 }  // namespace
