@@ -39,10 +39,24 @@ CentreLooks centre_looks(const Map& map, const std::vector<Eigen::Vector2d>& cen
   out.frames.reserve(map.frames.size());
   for (const MapFrame& f : map.frames) out.frames.push_back(place_descriptor(f.scan, config));
   out.of_centre.resize(centres.size());
-  for (std::size_t c = 0; c < centres.size(); ++c)
-    for (std::size_t i = 0; i < map.frames.size(); ++i)
-      if ((map.frames[i].pose.translation() - centres[c]).cwiseAbs().maxCoeff() <= half_width_m)
-        out.of_centre[c].push_back(static_cast<std::uint32_t>(i));
+  // The frames by cells of half_width_m: those within it of a centre lie in the 3 x 3 cells
+  // about the centre's (load time linear in the frames, not frames x centres).
+  const double cell = std::max(1e-3, half_width_m);
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells;
+  for (std::size_t i = 0; i < map.frames.size(); ++i)
+    cells[cell_key(map.frames[i].pose.translation(), cell)].push_back(static_cast<std::uint32_t>(i));
+  for (std::size_t c = 0; c < centres.size(); ++c) {
+    const std::int64_t ci = cell_index(centres[c].x(), cell), cj = cell_index(centres[c].y(), cell);
+    std::vector<std::uint32_t>& in = out.of_centre[c];
+    for (std::int64_t di = -1; di <= 1; ++di)
+      for (std::int64_t dj = -1; dj <= 1; ++dj) {
+        const auto it = cells.find(cell_key(ci + di, cj + dj));
+        if (it == cells.end()) continue;
+        for (std::uint32_t i : it->second)
+          if ((map.frames[i].pose.translation() - centres[c]).cwiseAbs().maxCoeff() <= half_width_m) in.push_back(i);
+      }
+    std::sort(in.begin(), in.end());  // frame order
+  }
   return out;
 }
 
