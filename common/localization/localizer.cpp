@@ -256,11 +256,7 @@ void Localizer::restart_search() {
 bool Localizer::map_wide_due() {
   if (!map_wide_.enabled() || recovery_.pending() || recovery_.widest_rounds() < config_.map_wide.after_widest_rounds)
     return false;
-  // Bresenham's spread of scan_share over the searching scans.
-  const double share = std::clamp(config_.map_wide.scan_share, 0.0, 1.0);
-  const long before = static_cast<long>(std::floor(map_wide_turns_ * share));
-  ++map_wide_turns_;
-  return static_cast<long>(std::floor(map_wide_turns_ * share)) > before;
+  return share_turn(&map_wide_turns_, config_.map_wide.scan_share);  // spread over the searching scans
 }
 
 RecoveryAttempt Localizer::map_wide_piece(ScanResult* r) {

@@ -142,10 +142,7 @@ std::size_t MapWideSearch::next_in_rings(const Eigen::Vector2d& from) {
 }
 
 std::size_t MapWideSearch::next_centre(const ScanPoints& scan, const Eigen::Vector2d& from) {
-  const double share = by_look_ ? std::clamp(config_.place_share, 0.0, 1.0) : 0.0;
-  const bool place_turn = std::floor(static_cast<double>(turns_ + 1) * share) > std::floor(static_cast<double>(turns_) * share);
-  ++turns_;
-  if (place_turn) {
+  if (share_turn(&turns_, by_look_ ? config_.place_share : 0.0)) {
     const std::size_t c = best_looking(scan);
     if (c < centres_.size()) {
       centre_ring_ = -1;

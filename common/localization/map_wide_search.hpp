@@ -21,6 +21,8 @@
 // the current scan; the rings skip the centres searched so, and every centre is searched
 // once before any is searched again.
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -67,6 +69,15 @@ struct MapWideConfig {
   double place_share = 0.5;
   PlaceDescriptorConfig place;
 };
+
+/// Bresenham's spread of `share` (clamped to [0, 1]) over turns: whether the turn after
+/// `*turns` earlier ones is one of the share's; counts it.
+inline bool share_turn(long* turns, double share) {
+  const double s = std::clamp(share, 0.0, 1.0);
+  const long before = static_cast<long>(std::floor(static_cast<double>(*turns) * s));
+  ++*turns;
+  return static_cast<long>(std::floor(static_cast<double>(*turns) * s)) > before;
+}
 
 /// The map frames' positions thinned greedily (in frame order) so that every position is
 /// within spacing_m of a kept one on each axis and no two kept ones are closer than that
