@@ -387,6 +387,8 @@ network:
     registration_weight: 0.0
     # the odometry's share of its information in the adjustment (0: left out) ([0.0, 1.0])
     odometry_weight: 1.0
+    # undo the adjustment when the registrations (left out of it) contradict it: their median Mahalanobis square against the adjusted map above this (chi-square 3 dof: median 2.37; 0: never) ([0.0, 1e+06])
+    max_registration_d2: 11.0
 
 gps:
   # weakest GGA fix quality accepted (rtk_fixed | rtk_float | dgps | gps)

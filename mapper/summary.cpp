@@ -97,6 +97,13 @@ std::string format_summary(const CollectedDrive& d, const mapping::MappingResult
                        a.rounds, a.associations, a.converged ? " (converged)" : "", a.cells, a.points, 1000.0 * a.rms_first_m,
                        1000.0 * a.rms_last_m, 1000.0 * a.max_step_m, a.mean_line_length_m, a.returns_used)
               : "  scans      not adjusted: " + a.message + "\n";
+    const auto &solved = r->agreement_solved, &adjusted = r->agreement_adjusted;
+    if (a.ok && adjusted.links > 0)
+      s += format("  scans      %s: registrations against it median d2 %.2f, %.1f %% beyond %.2f (against the solve: %.2f, "
+                  "%.1f %%) over %zu links\n",
+                  r->scan_adjustment_undone ? "adjustment UNDONE, the map keeps the solve's poses" : "adjusted map kept",
+                  adjusted.median_d2, 100.0 * adjusted.share_beyond, mapping::kAgreementGate, solved.median_d2,
+                  100.0 * solved.share_beyond, adjusted.links);
   }
   s += format("  loop seeds %zu correlative searches, %zu found a match; %zu large closures never confirmed\n",
            r->correlative_searches, r->correlative_found, r->loops_unconfirmed);

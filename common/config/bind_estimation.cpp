@@ -355,6 +355,8 @@ void bind_network(ParamSet& p, const std::string& prefix, mapping::MappingConfig
         "the registrations' share of their information in the adjustment (0: left out; the GPS and odometry stay)");
   p.add(k + "scan_adjustment.odometry_weight", &c.scan_adjustment_odometry_weight, {0.0, 1.0}, "",
         "the odometry's share of its information in the adjustment (0: left out)");
+  p.add(k + "scan_adjustment.max_registration_d2", &c.scan_adjustment_max_registration_d2, {0.0, 1e6}, "",
+        "undo the adjustment when the registrations (left out of it) contradict it: their median Mahalanobis square against the adjusted map above this (chi-square 3 dof: median 2.37; 0: never)");
 }
 
 }  // namespace umbra::config

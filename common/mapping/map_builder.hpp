@@ -29,6 +29,7 @@
 #include "mapping/gps_report.hpp"
 #include "mapping/loop_closer.hpp"
 #include "mapping/network.hpp"
+#include "mapping/registration_agreement.hpp"
 #include "mapping/keyframes.hpp"
 #include "optimization/lu_milios.hpp"
 #include "optimization/scan_adjustment.hpp"
@@ -66,6 +67,11 @@ struct MappingConfig {
   double scan_adjustment_registration_weight = 0.0;
   /// ... and the odometry at this share of its information (0: left out).
   double scan_adjustment_odometry_weight = 1.0;
+  /// The adjustment is undone (the map keeps the final solve's poses) when the
+  /// registrations, which it leaves out, contradict it: their median Mahalanobis square
+  /// against the adjusted poses above this (chi-square 3 dof: median 2.37; 0: never undone;
+  /// registration_agreement.hpp).
+  double scan_adjustment_max_registration_d2 = 11.0;
 };
 
 /// Frames one at a time, in build_map's order (drives 0, 1, ... in turn, each drive's
@@ -192,6 +198,10 @@ struct MappingResult {
   std::size_t gps_outliers = 0;  ///< fixes inconsistent with their window's odometry track
   GpsFitReport gps_fit;          ///< the solved map against the fixes it used
   optimization::OptimizationResult final_solve;  ///< rounds, chi2, status
+  /// The registrations against the final solve's poses and against the scan adjustment's
+  /// (when it ran); undone: the adjustment contradicted them and the map kept the solve's.
+  RegistrationAgreement agreement_solved, agreement_adjusted;
+  bool scan_adjustment_undone = false;
   std::vector<NetworkEdge> edges;
   std::vector<StageTime> times;
   RegistrationCosts costs;

@@ -241,6 +241,15 @@ void Builder::adjust_scans() {
   }
   result_.scan_adjustment = optimization::adjust_scans(graph, scans, fixed, adjustment, working_optimizer(true), returns);
   if (!result_.scan_adjustment.ok) return;
+  // The registrations were left out of it: does the adjusted map still agree with them?
+  result_.agreement_solved = registration_agreement(network_.links(), network_.poses(), registration_scale_);
+  result_.agreement_adjusted =
+      registration_agreement(network_.links(), result_.scan_adjustment.poses, registration_scale_);
+  const double limit = config_.scan_adjustment_max_registration_d2;
+  if (limit > 0.0 && result_.agreement_adjusted.median_d2 > limit) {
+    result_.scan_adjustment_undone = true;
+    return;
+  }
   for (int k = 0; k < network_.size(); ++k) network_.pose(k) = result_.scan_adjustment.poses[static_cast<std::size_t>(k)];
   if (result_.final_solve.poses.size() == result_.scan_adjustment.poses.size())
     result_.final_solve.poses = result_.scan_adjustment.poses;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <utility>
 
 #include "mapping/map_builder.hpp"
 #include "scan/preprocess.hpp"
@@ -82,6 +83,16 @@ std::vector<Pose2> truth_of_map_frames(const SyntheticDrive& d, const MappingRes
   return out;
 }
 
+// The largest translation and heading distance between two pose lists of one size.
+std::pair<double, double> worst_distance(const std::vector<Pose2>& a, const std::vector<Pose2>& b) {
+  double worst_m = 0.0, worst_rad = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    worst_m = std::max(worst_m, translation_distance(a[k], b[k]));
+    worst_rad = std::max(worst_rad, heading_distance(a[k], b[k]));
+  }
+  return {worst_m, worst_rad};
+}
+
 double rmse(const std::vector<Pose2>& a, const std::vector<Pose2>& b) {
   double s = 0.0;
   for (std::size_t k = 0; k < a.size(); ++k) s += std::pow(translation_distance(a[k], b[k]), 2);
@@ -122,14 +133,34 @@ TEST(MapBuilder, LooserWorkingSolvesTakeFewerRoundsAndLeaveTheMap) {
   EXPECT_GT(w.working_rounds, 0u);
   EXPECT_TRUE(w.final_solve.converged);
   ASSERT_EQ(w.poses.size(), s.poses.size());
-  double worst_m = 0.0, worst_rad = 0.0;
-  for (std::size_t k = 0; k < w.poses.size(); ++k) {
-    worst_m = std::max(worst_m, translation_distance(w.poses[k], s.poses[k]));
-    worst_rad = std::max(worst_rad, heading_distance(w.poses[k], s.poses[k]));
-  }
+  const auto [worst_m, worst_rad] = worst_distance(w.poses, s.poses);
   EXPECT_LT(worst_m, 1e-3);
   EXPECT_LT(rad_to_deg(worst_rad), 0.01);
   EXPECT_LT(rmse(w.poses, truth_of_map_frames(d, w)), 0.05);
+}
+
+// The scan adjustment leaves the registrations out; when they contradict the adjusted map
+// (here: any disagreement at all, by a limit of 1e-9) it is undone, and the map is the
+// final solve's, exactly as without the adjustment. With the default limit it is kept.
+TEST(MapBuilder, TheScanAdjustmentIsUndoneWhenTheRegistrationsContradictIt) {
+  const SyntheticDrive d = make_drive(true);
+  MappingConfig off, strict;
+  off.scan_adjustment.enabled = false;
+  strict.scan_adjustment_max_registration_d2 = 1e-9;
+  const MappingResult kept = build_map(d.frames, d.gps, MappingConfig{});
+  const MappingResult undone = build_map(d.frames, d.gps, strict);
+  const MappingResult solved = build_map(d.frames, d.gps, off);
+  ASSERT_TRUE(kept.ok && undone.ok && solved.ok) << kept.message << undone.message << solved.message;
+  EXPECT_FALSE(kept.scan_adjustment_undone);
+  EXPECT_TRUE(undone.scan_adjustment_undone);
+  EXPECT_GT(kept.agreement_adjusted.links, 10u);
+  EXPECT_GT(undone.agreement_adjusted.median_d2, 1e-9);
+  EXPECT_LT(kept.agreement_adjusted.median_d2, MappingConfig{}.scan_adjustment_max_registration_d2);
+  ASSERT_EQ(undone.poses.size(), solved.poses.size());
+  ASSERT_EQ(kept.poses.size(), solved.poses.size());
+  EXPECT_LT(worst_distance(undone.poses, solved.poses).first, 1e-12);
+  EXPECT_GT(worst_distance(kept.poses, solved.poses).first, 1e-4);  // the adjustment does move the poses it keeps
+  EXPECT_LT(rmse(kept.poses, truth_of_map_frames(d, kept)), 0.05);
 }
 
 TEST(MapBuilder, WithoutGpsTheMapIsInTheOdometryFrameFromTheFirstPose) {
