@@ -43,6 +43,9 @@ void map_and_localize(const Drive& d) {
   const RunResult m = run({bin("mapper"), "--log", dataset(name + "-map.log.gz"), "--out", map, "--poses", frames,
                            "--no-picture", "--quiet"});
   expect_success(m);
+  // The registrations agree with the scan adjustment on every shared drive (median d2 3-9
+  // against the limit of 11): an undo here means the adjustment broke, or the limit moved.
+  EXPECT_NE(m.err.find("adjusted map kept"), std::string::npos) << name << ": " << m.err;
   expect_within(name + " map", dataset(name + "-map.gt.tum"), origin, frames, dir, d.map_rmse_m, d.map_max_m);
 
   const RunResult l = run({bin("localizer"), "--map", map, "--log", dataset(name + "-loc.log.gz"), "--poses", poses});
